@@ -1,0 +1,58 @@
+# oxfric — top-level driver.  Fresh Debian machine:
+#   make deps all    # install Debian packages, build, run the default end-to-end job
+#   make test        # build and run the test suite (plus the fast tests under ASan+UBSan)
+SHELL := /bin/bash
+.DELETE_ON_ERROR:
+
+BUILD      ?= build
+ASAN_BUILD ?= build-asan
+JOBS       ?= $(shell nproc)
+OXFRIC     := $(BUILD)/bin/oxfric
+RUNS       ?= runs/default
+
+# Debian packages (runtime + build). 'lammps' is needed because the CMake config of
+# liblammps-dev checks for /usr/bin/lmp; oxfric never runs it.
+DEB_PACKAGES := build-essential cmake pkg-config git \
+  liblammps-dev lammps libopenmpi-dev openmpi-bin \
+  libgsl-dev libeigen3-dev libyaml-cpp-dev libhdf5-dev libgtest-dev \
+  gemmi-dev tao-pegtl-dev libstb-dev libcli11-dev gnuplot-nox
+
+.PHONY: all deps build asan test test-fast bench clean clean-runs default-run
+
+all: default-run
+
+deps:
+	@if [ "$$(id -u)" = 0 ]; then SUDO=; else SUDO=sudo; fi; \
+	 export DEBIAN_FRONTEND=noninteractive; \
+	 $$SUDO apt-get update -qq && $$SUDO apt-get install -y -qq --no-install-recommends $(DEB_PACKAGES)
+
+$(BUILD)/CMakeCache.txt:
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+
+build: $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS)
+
+$(ASAN_BUILD)/CMakeCache.txt:
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOXFRIC_SANITIZE=ON
+
+asan: $(ASAN_BUILD)/CMakeCache.txt
+	cmake --build $(ASAN_BUILD) -j $(JOBS)
+
+# The whole suite on the release build, then the fast tests under ASan+UBSan.
+test: build asan
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j $(JOBS) -L fast
+
+test-fast: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -L fast
+
+bench: build
+	bash bench/run.sh $(OXFRIC)
+
+clean:
+	rm -rf $(BUILD) $(ASAN_BUILD)
+
+clean-runs:
+	rm -rf runs
+
+include pipeline/pipeline.mk

@@ -1,0 +1,22 @@
+# The default end-to-end chain, as file dependencies (included by the top Makefile).
+#   CIF + force field + probe scene -> probe.yaml -> params.yaml -> SPH run -> summary.yaml
+# The oxfric binary is an order-only prerequisite: rebuilding the code does not
+# re-run finished stages (run 'make clean-runs' to force that); changing a data
+# file re-runs exactly the stages downstream of it.
+PROBE_SCENE  ?= data/scenes/probe-small.yaml
+SYSTEM       ?= data/systems/A3000.yaml
+SPH_SCENE    ?= data/scenes/sph-default.yaml
+PROBE_INPUTS := $(PROBE_SCENE) $(shell sed -n 's/^ *\(cif\|forcefield\|upper_cif\|lower_cif\): *\(.*\)$$/\2/p' $(PROBE_SCENE) 2>/dev/null)
+
+default-run: build $(RUNS)/sph/summary.yaml
+	@echo "== friction coefficient (from $(RUNS)/sph/summary.yaml) =="
+	@sed -n '/^friction_coefficient:/,/^[a-z_]*:/p' $(RUNS)/sph/summary.yaml | head -n 8
+
+$(RUNS)/probe/probe.yaml: $(PROBE_INPUTS) | build
+	$(OXFRIC) probe --scene $(PROBE_SCENE) --out $(RUNS)/probe
+
+$(RUNS)/params.yaml: $(RUNS)/probe/probe.yaml $(SYSTEM) | build
+	$(OXFRIC) coarsegrain --k $(RUNS)/probe/probe.yaml --system $(SYSTEM) --out $@
+
+$(RUNS)/sph/summary.yaml: $(RUNS)/params.yaml $(SPH_SCENE) | build
+	$(OXFRIC) sph --params $(RUNS)/params.yaml --scene $(SPH_SCENE) --out $(RUNS)/sph

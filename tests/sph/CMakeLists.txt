@@ -1,0 +1,1 @@
+# tests for the sph stage are added with oxfric_add_gtest()
