@@ -5,6 +5,10 @@
 #include <string>
 #include <vector>
 
+namespace oxfric {
+struct RunInfo;
+}
+
 namespace oxfric::coarsegrain {
 
 inline constexpr const char* kParamsSchema = "oxfric/params";
@@ -21,6 +25,11 @@ struct BodyLattice {
   int N_x = 0, N_y = 0, N_z = 0;  // particle-lattice cells along l_a, l_b, l_c
   long N_CG = 0;                  // N_x N_y N_z
   double L_x = 0, L_y = 0, L_z = 0;  // extents of the particle lattice, m
+  // Added by the coarsegrain stage: L_x, L_y, L_z above follow the paper's Table 2
+  // convention (L_x = (N_x - 1.5) n_x (a + |b1|), L_y = (N_y - 1.5) n_y b2,
+  // L_z = (N_z - 1) n_z c; see docs/coarsegrain.md). span_* is the bounding box of the
+  // particle centres r = i l_a + j l_b + k l_c of this body, m.
+  double span_x = 0, span_y = 0, span_z = 0;
 };
 
 struct KzEntry {
@@ -45,6 +54,12 @@ struct Params {
   std::vector<KzEntry> K_z; // one per Kz/Kx ratio
   double eV_per_A2_in_N_per_m = 0;
   std::string unit_convention;  // "codata" or "paper"
+  // Added by the coarsegrain stage: the same springs under the other unit convention,
+  // for comparison only (the solver uses K_x, K_y above).
+  double other_eV_per_A2_in_N_per_m = 0;
+  std::string other_unit_convention;
+  Quantity K_x_other, K_y_other;  // N/m
+  std::string lattice_source;     // where a, b1, b2, c come from
   std::array<double, 3> l_a{}, l_b{}, l_c{};  // particle lattice vectors, m
   double spacing_a = 0, spacing_b = 0, spacing_c = 0;  // |l_a|, |l_b|, |l_c|, m
   double initial_gap = 0;  // m (= |l_c|)
@@ -57,5 +72,7 @@ struct Params {
 Params read_params(const std::string& path);
 // Writes params.yaml atomically.
 void write_params(const Params& p, const std::string& path);
+// The params.yaml text; with run != nullptr it carries the 'run' provenance map.
+std::string params_to_yaml(const Params& p, const RunInfo* run = nullptr);
 
 }  // namespace oxfric::coarsegrain
