@@ -1,11 +1,56 @@
 #include "oxfric/probe/cli.hpp"
 
-#include "oxfric/common/errors.hpp"
+#include <memory>
+
+#include "oxfric/common/format.hpp"
+#include "oxfric/common/log.hpp"
+#include "oxfric/common/run_info.hpp"
+#include "oxfric/probe/lammps_engine.hpp"
+#include "oxfric/probe/output.hpp"
+#include "oxfric/probe/probe.hpp"
+#include "oxfric/probe/scene.hpp"
 
 namespace oxfric::probe {
-// Placeholder until the stage lands: refuses to run rather than pretend.
+
+namespace {
+struct Options {
+  std::string scene, forcefield, out;
+};
+}  // namespace
+
 void add_command(CLI::App& app) {
-  auto* sub = app.add_subcommand("probe", "(not built yet)");
-  sub->callback([] { throw RunError("the 'probe' stage is not implemented yet"); });
+  auto opt = std::make_shared<Options>();
+  auto* sub = app.add_subcommand(
+      "probe",
+      "Stage 1: LAMMPS surface-potential probe. Builds two rigid corundum-type slabs from a CIF,\n"
+      "scans the upper one in z to the first minimum of the slab-slab interaction energy, then in\n"
+      "x and y at that height, and fits k_x, k_y (eV/A^2) with GSL. Writes DIR/probe.yaml,\n"
+      "curves.csv, curves.h5, fig2.png and lammps.log. Runs under 'mpirun -np N' too.");
+  sub->add_option("--scene", opt->scene, "Probe scene YAML (e.g. data/scenes/probe-small.yaml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--forcefield", opt->forcefield,
+                  "Force-field YAML; overrides the scene's 'forcefield'");
+  sub->add_option("--out", opt->out, "Output folder")->required();
+  sub->callback([opt] {
+    const int rank = ensure_mpi();
+    if (rank != 0) set_log_level(LogLevel::quiet);
+    RunInfo run("probe");
+    ProbeScene scene = read_probe_scene(opt->scene);
+    const std::string ff = opt->forcefield.empty() ? scene.forcefield_path : opt->forcefield;
+    run.add_input("scene", opt->scene);
+    run.add_input("crystal", scene.cif_path);
+    run.add_input("forcefield", ff);
+    run.log_header();
+    const OutputFiles files = output_files(opt->out);
+    log_info("LAMMPS log: " + files.lammps_log);
+    ProbeResult r = run_probe(scene, ff, files.lammps_log);
+    run.extra.emplace_back("mpi_ranks", std::to_string(r.mpi_ranks));
+    if (rank == 0) {
+      write_outputs(r, files, run);
+      log_info("wrote " + files.probe_yaml + strprintf(" (%.1f s)", run.clock.seconds()));
+    }
+  });
 }
+
 }  // namespace oxfric::probe

@@ -1,0 +1,36 @@
+#pragma once
+// The probe scene (data/scenes/probe-*.yaml): which crystal and force field, the
+// slab sizes, the scan ranges and steps, and the fit windows.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "oxfric/probe/forcefield.hpp"
+
+namespace oxfric::probe {
+
+struct Scan {
+  double start = 0, stop = 0, step = 0;  // Å
+  int points() const;                    // number of grid points start..stop inclusive
+  int stop_after_minimum = -1;           // grid points to go on past the first minimum (-1: to stop)
+};
+
+struct ProbeScene {
+  std::string path, hash, name;
+  std::string cif_path, forcefield_path;  // resolved relative to the scene file
+  std::array<int, 3> upper_cells{}, lower_cells{};  // orthorhombic cells (60 atoms each)
+  Scan z_scan;                  // gap between facing atom planes, Å
+  double lateral_half_range = 0, lateral_step = 0;  // x and y scans, Å
+  double fit_window = 0;        // half-width of the window k is reported from, Å
+  std::vector<double> fit_windows;  // half-widths reported for comparison, Å
+  bool trim_lower = true;       // drop lower atoms out of reach (cut-off Coulomb only)
+  double neighbor_skin = 2.0;   // Å
+  std::optional<Reader> interaction_override;  // kept as a reader until the force field is known
+  std::string interaction_note;
+};
+
+// Reads and validates a scene; InputError naming the file and key on any problem.
+ProbeScene read_probe_scene(const std::string& path);
+
+}  // namespace oxfric::probe

@@ -1,0 +1,364 @@
+#include "oxfric/probe/output.hpp"
+
+#include <hdf5.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "oxfric/common/atomic_file.hpp"
+#include "oxfric/common/errors.hpp"
+#include "oxfric/common/format.hpp"
+#include "oxfric/common/log.hpp"
+#include "oxfric/common/version.hpp"
+#include "oxfric/common/yaml_reader.hpp"
+
+namespace oxfric::probe {
+
+namespace fs = std::filesystem;
+
+OutputFiles output_files(const std::string& dir) {
+  OutputFiles f;
+  f.dir = dir;
+  f.probe_yaml = (fs::path(dir) / "probe.yaml").string();
+  f.curves_csv = (fs::path(dir) / "curves.csv").string();
+  f.curves_h5 = (fs::path(dir) / "curves.h5").string();
+  f.plot_png = (fs::path(dir) / "fig2.png").string();
+  f.lammps_log = (fs::path(dir) / "lammps.log").string();
+  return f;
+}
+
+namespace {
+
+std::string formula_of(const Crystal& c, std::string* metal) {
+  // M_a O_b reduced by the gcd of the counts.
+  std::string m;
+  for (const auto& e : c.elements())
+    if (e != "O") m = e;
+  if (metal) *metal = m;
+  int nm = c.count(m), no = c.count("O");
+  int a = nm, b = no;
+  while (b) {
+    int t = a % b;
+    a = b;
+    b = t;
+  }
+  const int g = a > 0 ? a : 1;
+  auto part = [](const std::string& el, int n) { return n == 1 ? el : el + std::to_string(n); };
+  return part(m, nm / g) + part("O", no / g);
+}
+
+void emit_fit(YAML::Emitter& o, const QuadraticFit& f, double half_width) {
+  o << YAML::BeginMap;
+  o << YAML::Key << "half_width_A" << YAML::Value << half_width;
+  o << YAML::Key << "points" << YAML::Value << f.n;
+  o << YAML::Key << "c0_eV" << YAML::Value << f.c0;
+  o << YAML::Key << "c1_eV_per_A" << YAML::Value << f.c1;
+  o << YAML::Key << "c1_error_eV_per_A" << YAML::Value << f.c1_error();
+  o << YAML::Key << "c2_eV_per_A2" << YAML::Value << f.c2;
+  o << YAML::Key << "k_eV_per_A2" << YAML::Value << f.k();
+  o << YAML::Key << "k_error_eV_per_A2" << YAML::Value << f.k_error();
+  o << YAML::Key << "r_squared" << YAML::Value << f.r2;
+  o << YAML::EndMap;
+}
+
+void emit_lateral(YAML::Emitter& o, const LateralResult& l, const ProbeScene& scene) {
+  o << YAML::BeginMap;
+  o << YAML::Key << "fit" << YAML::Value;
+  emit_fit(o, l.fit, scene.fit_window);
+  o << YAML::Key << "windows" << YAML::Value << YAML::BeginSeq;
+  for (const auto& w : l.windows) emit_fit(o, w.fit, w.half_width);
+  o << YAML::EndSeq;
+  o << YAML::EndMap;
+}
+
+struct PaperRef {
+  bool found = false;
+  double z_min = 0, k_x = 0, k_y = 0;
+  std::string source, note_kx;
+};
+
+PaperRef paper_reference(const std::string& formula) {
+  PaperRef p;
+  const std::string path = std::string(OXFRIC_DATA_DIR) + "/reference/paper-probe.yaml";
+  if (!fs::exists(path)) return p;
+  try {
+    YamlFile f = load_yaml_file(path);
+    YAML::Node m = f.root["materials"][formula];
+    if (!m) return p;
+    p.found = true;
+    p.source = f.root["source"].as<std::string>();
+    p.z_min = m["z_min"]["value"].as<double>();
+    p.k_x = m["k_x"]["value"].as<double>();
+    p.k_y = m["k_y"]["value"].as<double>();
+    p.note_kx = m["k_x"]["note"].as<std::string>();
+  } catch (const std::exception& e) {
+    log_warn("cannot read the paper reference " + path + ": " + e.what());
+    p.found = false;
+  }
+  return p;
+}
+
+void write_csv(const ProbeResult& r, const std::string& path) {
+  AtomicFile f(path);
+  auto& o = f.stream();
+  o.precision(12);
+  o << "# oxfric probe energy curves: slab-slab interaction energy of rigid slabs\n";
+  o << "# scan z: displacement = gap between facing atom planes; x, y: lateral offset from the "
+       "bulk registry at gap z_min\n";
+  o << "scan,displacement_A,energy_eV\n";
+  for (const Curve* c : {&r.z_curve, &r.x.curve, &r.y.curve})
+    for (std::size_t i = 0; i < c->energy.size(); ++i)
+      o << c->name << ',' << c->displacement[i] << ',' << c->energy[i] << '\n';
+  f.commit();
+}
+
+void h5_attr(hid_t obj, const char* name, const std::string& value) {
+  hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, value.size() + 1);
+  hid_t space = H5Screate(H5S_SCALAR);
+  hid_t a = H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, type, value.c_str());
+  H5Aclose(a);
+  H5Sclose(space);
+  H5Tclose(type);
+}
+
+void h5_dataset(hid_t group, const char* name, const std::vector<double>& v, const char* unit) {
+  hsize_t n = v.size();
+  hid_t space = H5Screate_simple(1, &n, nullptr);
+  hid_t d = H5Dcreate2(group, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  h5_attr(d, "unit", unit);
+  H5Dclose(d);
+  H5Sclose(space);
+}
+
+void write_h5(const ProbeResult& r, const std::string& path) {
+  const fs::path tmp = temp_path_for(path);
+  hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file < 0) throw RunError("cannot create HDF5 file " + tmp.string());
+  h5_attr(file, "schema", "oxfric/probe-curves");
+  h5_attr(file, "version", "1");
+  for (const Curve* c : {&r.z_curve, &r.x.curve, &r.y.curve}) {
+    hid_t g = H5Gcreate2(file, c->name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    h5_attr(g, "meaning", c->name == "z" ? "gap between facing atom planes"
+                                          : "lateral offset from the bulk registry at z_min");
+    h5_dataset(g, "displacement", c->displacement, "A");
+    h5_dataset(g, "energy", c->energy, "eV");
+    H5Gclose(g);
+  }
+  if (H5Fclose(file) < 0) throw RunError("error closing HDF5 file " + tmp.string());
+  commit_temp(tmp, path);
+}
+
+// Fig. 2 of the paper: the three curves with their quadratic fits, drawn by gnuplot.
+void write_plot(const ProbeResult& r, const OutputFiles& files) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    log_warn("gnuplot not found: " + files.plot_png + " not drawn (apt-get install gnuplot-nox)");
+    return;
+  }
+  const fs::path tmp_png = temp_path_for(files.plot_png);
+  const fs::path script = temp_path_for(fs::path(files.dir) / "fig2.gp");
+  {
+    std::ofstream g(script);
+    auto fitfun = [](const QuadraticFit& f) {
+      return strprintf("(%.12g + %.12g*x + %.12g*x*x)", f.c0, f.c1, f.c2);
+    };
+    g << "set terminal pngcairo size 1500,450 enhanced font 'Sans,10'\n";
+    g << "set output '" << tmp_png.string() << "'\n";
+    g << "set datafile separator ','\n";
+    g << "set multiplot layout 1,3 title '" << r.crystal.name << " / " << r.forcefield.name
+      << " (" << to_string(r.interaction.coulomb) << "): slab-slab interaction energy'\n";
+    g << "set grid\nset ylabel 'E (eV)'\n";
+    const double zw = 5 * r.scene.z_scan.step;
+    const double zc = r.z_curve.displacement[r.z_grid_min_index];
+    g << "set xlabel 'gap between atom planes (A)'\nset title "
+      << strprintf("'z: minimum at %.3f A'", r.z_min) << "\n";
+    g << "plot '" << files.curves_csv << "' using (strcol(1) eq 'z' ? $2 : 1/0):3 with points pt 7 ps 0.3 title 'MD', "
+      << "(abs(x-" << zc << ")<=" << zw << " ? " << fitfun(r.z_fit) << " : 1/0) with lines lw 2 lc rgb 'red' title 'fit'\n";
+    for (const LateralResult* l : {&r.x, &r.y}) {
+      g << "set xlabel '" << l->curve.name << " offset (A)'\nset title "
+        << strprintf("'%s: k = %.4g +- %.2g eV/A^2'", l->curve.name.c_str(), l->fit.k(), l->fit.k_error())
+        << "\n";
+      g << "plot '" << files.curves_csv << "' using (strcol(1) eq '" << l->curve.name
+        << "' ? $2 : 1/0):3 with points pt 7 ps 0.3 title 'MD', (abs(x)<=" << r.scene.fit_window
+        << " ? " << fitfun(l->fit) << " : 1/0) with lines lw 2 lc rgb 'red' title 'fit'\n";
+    }
+    g << "unset multiplot\n";
+  }
+  const std::string cmd = "gnuplot '" + script.string() + "' 2>'" + (fs::path(files.dir) / "gnuplot.log").string() + "'";
+  const int rc = std::system(cmd.c_str());
+  std::error_code ec;
+  fs::remove(script, ec);
+  const fs::path glog = fs::path(files.dir) / "gnuplot.log";
+  if (rc != 0 || !fs::exists(tmp_png)) {
+    fs::remove(tmp_png, ec);
+    log_warn("gnuplot failed; " + files.plot_png + " not drawn (see " + glog.string() + ")");
+    return;
+  }
+  fs::remove(glog, ec);
+  commit_temp(tmp_png, files.plot_png);
+}
+
+}  // namespace
+
+std::string probe_yaml_text(const ProbeResult& r, const OutputFiles& files, const RunInfo& run) {
+  const SlabSystem& s = r.system;
+  std::string metal;
+  const std::string formula = formula_of(r.crystal, &metal);
+  const PaperRef paper = paper_reference(formula);
+  const double g = r.z_min;
+  YAML::Emitter o;
+  o.SetDoublePrecision(10);
+  o << YAML::BeginMap;
+  o << YAML::Key << "schema" << YAML::Value << "oxfric/probe";
+  o << YAML::Key << "version" << YAML::Value << 1;
+  o << YAML::Key << "material" << YAML::Value << YAML::Flow << YAML::BeginMap
+    << YAML::Key << "name" << YAML::Value << r.crystal.name
+    << YAML::Key << "formula" << YAML::Value << formula
+    << YAML::Key << "metal" << YAML::Value << metal << YAML::EndMap;
+
+  o << YAML::Key << "z_min" << YAML::Value << YAML::BeginMap;
+  o << YAML::Key << "value" << YAML::Value << g;
+  o << YAML::Key << "error" << YAML::Value << r.z_min_error;
+  o << YAML::Key << "unit" << YAML::Value << "A";
+  o << YAML::Key << "definition" << YAML::Value << "gap between the facing atom planes (lowest upper atom - highest lower atom)";
+  o << YAML::EndMap;
+  o << YAML::Key << "z_min_definitions" << YAML::Value << YAML::BeginMap;
+  emit_quantity(o, "atom_planes", g, r.z_min_error, "A");
+  emit_quantity(o, "cell_faces", s.cell_face_gap(g), r.z_min_error, "A");
+  emit_quantity(o, "oxygen_planes", s.oxygen_gap(g), r.z_min_error, "A");
+  emit_quantity(o, "nearest_atoms", r.nearest_distance_at_min, "A");
+  o << YAML::EndMap;
+  emit_quantity(o, "E_min", r.E_min, "eV");
+
+  emit_quantity(o, "k_x", r.x.fit.k(), r.x.fit.k_error(), "eV/A^2");
+  emit_quantity(o, "k_y", r.y.fit.k(), r.y.fit.k_error(), "eV/A^2");
+  emit_quantity(o, "k_z", r.z_fit.k(), r.z_fit.k_error(), "eV/A^2");
+  const double nc = s.upper_surface_hex_cells;
+  o << YAML::Key << "per_surface_cell" << YAML::Value << YAML::BeginMap;
+  o << YAML::Key << "surface_hex_cells" << YAML::Value << s.upper_surface_hex_cells;
+  emit_quantity(o, "k_x", r.x.fit.k() / nc, r.x.fit.k_error() / nc, "eV/A^2");
+  emit_quantity(o, "k_y", r.y.fit.k() / nc, r.y.fit.k_error() / nc, "eV/A^2");
+  o << YAML::EndMap;
+
+  o << YAML::Key << "fits" << YAML::Value << YAML::BeginMap;
+  o << YAML::Key << "x" << YAML::Value;
+  emit_lateral(o, r.x, r.scene);
+  o << YAML::Key << "y" << YAML::Value;
+  emit_lateral(o, r.y, r.scene);
+  o << YAML::Key << "z" << YAML::Value << YAML::BeginMap;
+  o << YAML::Key << "grid_minimum_A" << YAML::Value << r.z_curve.displacement[r.z_grid_min_index];
+  o << YAML::Key << "three_point_vertex_A" << YAML::Value << r.z_min_three_point;
+  o << YAML::Key << "local_fit_vertex_A" << YAML::Value << r.z_fit.vertex();
+  o << YAML::Key << "local_fit_vertex_error_A" << YAML::Value << r.z_fit.vertex_error();
+  o << YAML::Key << "local_fit" << YAML::Value;
+  emit_fit(o, r.z_fit, 5 * r.scene.z_scan.step);
+  o << YAML::EndMap;
+  o << YAML::EndMap;
+
+  o << YAML::Key << "scan" << YAML::Value << YAML::BeginMap;
+  o << YAML::Key << "z" << YAML::Value << YAML::Flow << YAML::BeginMap
+    << YAML::Key << "start_A" << YAML::Value << r.scene.z_scan.start
+    << YAML::Key << "stop_A" << YAML::Value << r.scene.z_scan.stop
+    << YAML::Key << "step_A" << YAML::Value << r.scene.z_scan.step
+    << YAML::Key << "points" << YAML::Value << r.z_curve.energy.size() << YAML::EndMap;
+  o << YAML::Key << "lateral" << YAML::Value << YAML::Flow << YAML::BeginMap
+    << YAML::Key << "half_range_A" << YAML::Value << r.scene.lateral_half_range
+    << YAML::Key << "step_A" << YAML::Value << r.scene.lateral_step
+    << YAML::Key << "points_per_direction" << YAML::Value << r.x.curve.energy.size()
+    << YAML::Key << "centre" << YAML::Value << "bulk registry" << YAML::EndMap;
+  o << YAML::EndMap;
+
+  o << YAML::Key << "system" << YAML::Value << YAML::BeginMap;
+  o << YAML::Key << "cell" << YAML::Value << "orthorhombic a x a*sqrt(3) x c (60 atoms = 2 hexagonal cells)";
+  o << YAML::Key << "upper_cells" << YAML::Value << YAML::Flow << std::vector<int>(r.scene.upper_cells.begin(), r.scene.upper_cells.end());
+  o << YAML::Key << "lower_cells" << YAML::Value << YAML::Flow << std::vector<int>(r.scene.lower_cells.begin(), r.scene.lower_cells.end());
+  o << YAML::Key << "upper_atoms" << YAML::Value << s.upper_atoms;
+  o << YAML::Key << "lower_atoms" << YAML::Value << s.lower_atoms_full;
+  o << YAML::Key << "lower_atoms_evaluated" << YAML::Value << s.lower_atoms;
+  o << YAML::Key << "trim_saving" << YAML::Value << strprintf("%.1f %% of the lower atoms left out (out of reach of every upper position)", 100.0 * (1.0 - double(s.lower_atoms) / s.lower_atoms_full));
+  o << YAML::Key << "box_A" << YAML::Value << YAML::Flow << std::vector<double>{s.box_x, s.box_y, s.box_zhi - s.box_zlo};
+  o << YAML::Key << "boundary" << YAML::Value << "p p f (periodic in x and y)";
+  o << YAML::EndMap;
+
+  o << YAML::Key << "forcefield" << YAML::Value << YAML::BeginMap;
+  o << YAML::Key << "name" << YAML::Value << r.forcefield.name;
+  o << YAML::Key << "source" << YAML::Value << r.forcefield.source;
+  o << YAML::Key << "path" << YAML::Value << r.forcefield.path;
+  o << YAML::Key << "hash" << YAML::Value << r.forcefield.hash;
+  o << YAML::Key << "mixing" << YAML::Value << r.forcefield.mixing;
+  o << YAML::Key << "lj_cutoff_A" << YAML::Value << r.interaction.lj_cutoff_A;
+  o << YAML::Key << "coulomb" << YAML::Value << YAML::Flow << YAML::BeginMap
+    << YAML::Key << "method" << YAML::Value << to_string(r.interaction.coulomb)
+    << YAML::Key << "cutoff_A" << YAML::Value << r.interaction.coulomb_cutoff_A;
+  if (r.interaction.coulomb == CoulombMethod::dsf)
+    o << YAML::Key << "alpha_per_A" << YAML::Value << r.interaction.dsf_alpha_per_A;
+  if (r.interaction.coulomb == CoulombMethod::pppm)
+    o << YAML::Key << "accuracy" << YAML::Value << r.interaction.pppm_accuracy
+      << YAML::Key << "slab_factor" << YAML::Value << r.interaction.slab_factor;
+  o << YAML::EndMap;
+  o << YAML::EndMap;
+
+  o << YAML::Key << "crystal" << YAML::Value << YAML::BeginMap;
+  o << YAML::Key << "path" << YAML::Value << r.crystal.path;
+  o << YAML::Key << "hash" << YAML::Value << r.crystal.hash;
+  o << YAML::Key << "spacegroup" << YAML::Value << r.crystal.spacegroup;
+  emit_quantity(o, "a", r.crystal.a, "A");
+  emit_quantity(o, "c", r.crystal.c, "A");
+  o << YAML::Key << "atoms_per_cell" << YAML::Value << r.crystal.sites.size();
+  emit_quantity(o, "density", r.crystal.density_g_cm3(), "g/cm^3");
+  o << YAML::EndMap;
+
+  o << YAML::Key << "paper_reference" << YAML::Value << YAML::BeginMap;
+  if (paper.found) {
+    o << YAML::Key << "source" << YAML::Value << paper.source;
+    emit_quantity(o, "z_min", paper.z_min, "A");
+    emit_quantity(o, "k_x", paper.k_x, "eV/A^2");
+    emit_quantity(o, "k_y", paper.k_y, "eV/A^2");
+    o << YAML::Key << "ours_over_paper" << YAML::Value << YAML::Flow << YAML::BeginMap
+      << YAML::Key << "k_x" << YAML::Value << r.x.fit.k() / paper.k_x
+      << YAML::Key << "k_y" << YAML::Value << r.y.fit.k() / paper.k_y
+      << YAML::Key << "k_y_over_k_x_ours" << YAML::Value << r.y.fit.k() / r.x.fit.k()
+      << YAML::Key << "k_y_over_k_x_paper" << YAML::Value << paper.k_y / paper.k_x << YAML::EndMap;
+    o << YAML::Key << "note" << YAML::Value
+      << "A comparison, not a target: no force-field number is adjusted to close the gap. "
+         "The paper's force field numbers, slab cut and distance definition are not given.";
+  } else {
+    o << YAML::Key << "note" << YAML::Value << "no published value for " + formula;
+  }
+  o << YAML::EndMap;
+
+  o << YAML::Key << "lammps" << YAML::Value << YAML::BeginMap;
+  o << YAML::Key << "version" << YAML::Value << r.lammps_version;
+  o << YAML::Key << "mpi_ranks" << YAML::Value << r.mpi_ranks;
+  o << YAML::Key << "energy_evaluations" << YAML::Value << r.evaluations;
+  o << YAML::Key << "log" << YAML::Value << files.lammps_log;
+  o << YAML::EndMap;
+  o << YAML::Key << "timing" << YAML::Value << YAML::Flow << YAML::BeginMap
+    << YAML::Key << "setup_s" << YAML::Value << r.setup_time_s
+    << YAML::Key << "scans_s" << YAML::Value << r.scan_time_s
+    << YAML::Key << "per_point_ms" << YAML::Value << 1e3 * r.scan_time_s / std::max<long>(1, r.evaluations)
+    << YAML::Key << "wall_s" << YAML::Value << r.wall_time_s << YAML::EndMap;
+  o << YAML::Key << "files" << YAML::Value << YAML::BeginMap;
+  o << YAML::Key << "curves_csv" << YAML::Value << fs::path(files.curves_csv).filename().string();
+  o << YAML::Key << "curves_h5" << YAML::Value << fs::path(files.curves_h5).filename().string();
+  o << YAML::Key << "plot_png" << YAML::Value << fs::path(files.plot_png).filename().string();
+  o << YAML::EndMap;
+  run.emit(o);
+  o << YAML::EndMap;
+  return std::string(o.c_str()) + "\n";
+}
+
+void write_outputs(const ProbeResult& r, const OutputFiles& files, const RunInfo& run) {
+  fs::create_directories(files.dir);
+  write_csv(r, files.curves_csv);
+  write_h5(r, files.curves_h5);
+  write_plot(r, files);
+  write_file_atomic(files.probe_yaml, probe_yaml_text(r, files, run));
+}
+
+}  // namespace oxfric::probe

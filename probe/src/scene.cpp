@@ -1,0 +1,89 @@
+#include "oxfric/probe/scene.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "oxfric/common/errors.hpp"
+#include "oxfric/common/format.hpp"
+#include "oxfric/common/hash.hpp"
+
+namespace oxfric::probe {
+
+int Scan::points() const { return static_cast<int>(std::floor((stop - start) / step + 1e-6)) + 1; }
+
+namespace {
+std::string resolve(const std::string& scene_path, const std::string& p) {
+  std::filesystem::path q(p);
+  if (q.is_absolute()) return p;
+  return (std::filesystem::path(scene_path).parent_path() / q).lexically_normal().string();
+}
+
+std::array<int, 3> cells(const Reader& r, const std::string& key) {
+  auto v = r.integers(key, 3);
+  for (long n : v)
+    if (n <= 0) r.fail(key, "cell counts must be positive integers");
+  return {static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2])};
+}
+}  // namespace
+
+ProbeScene read_probe_scene(const std::string& path) {
+  YamlFile f = load_yaml_file(path);
+  Reader r = Reader::root(f);
+  std::string schema = r.string("schema");
+  if (schema != "oxfric/probe-scene")
+    r.fail("schema", "expected 'oxfric/probe-scene', got '" + schema + "'");
+  if (r.integer("version") != 1) r.fail("version", "only version 1 is understood");
+  ProbeScene s;
+  s.path = path;
+  s.hash = content_hash(f.content);
+  s.name = r.string("name");
+  s.cif_path = resolve(path, r.string("cif"));
+  s.forcefield_path = resolve(path, r.string("forcefield"));
+  s.upper_cells = cells(r, "upper_cells");
+  s.lower_cells = cells(r, "lower_cells");
+  if (s.upper_cells[0] > s.lower_cells[0] || s.upper_cells[1] > s.lower_cells[1])
+    r.fail("upper_cells", "the upper object must not be wider than the lower one (lower_cells)");
+
+  Reader z = r.map("z_scan");
+  s.z_scan.start = z.number("start");
+  s.z_scan.stop = z.number("stop");
+  s.z_scan.step = z.positive("step");
+  if (z.has("stop_after_minimum")) {
+    s.z_scan.stop_after_minimum = static_cast<int>(z.integer("stop_after_minimum"));
+    if (s.z_scan.stop_after_minimum < 5) z.fail("stop_after_minimum", "must be >= 5 (the local fit uses +-5 points)");
+  }
+  z.reject_unknown();
+  if (!(s.z_scan.start > 0)) z.fail("start", "the gap must start above 0 A (atoms would overlap)");
+  if (!(s.z_scan.stop > s.z_scan.start)) z.fail("stop", "must be larger than start");
+  if (s.z_scan.points() < 5) z.fail("step", "fewer than 5 points between start and stop");
+  if (s.z_scan.points() > 200000) z.fail("step", "more than 200000 points: step too small");
+
+  Reader l = r.map("lateral_scan");
+  s.lateral_half_range = l.positive("half_range");
+  s.lateral_step = l.positive("step");
+  l.reject_unknown();
+  if (s.lateral_half_range / s.lateral_step < 2)
+    l.fail("step", "fewer than 5 points in the lateral scan (half_range / step < 2)");
+  if (s.lateral_half_range / s.lateral_step > 100000) l.fail("step", "step too small");
+
+  s.fit_window = r.positive("fit_window");
+  s.fit_windows = r.numbers("fit_windows");
+  for (double w : s.fit_windows)
+    if (!(w > 0)) r.fail("fit_windows", "half-widths must be > 0");
+  for (double w : s.fit_windows)
+    if (w > s.lateral_half_range + 1e-9)
+      r.fail("fit_windows", "a half-width (" + format_number(w) +
+                                " A) exceeds lateral_scan.half_range");
+  if (s.fit_window > s.lateral_half_range + 1e-9)
+    r.fail("fit_window", "exceeds lateral_scan.half_range");
+  if (s.fit_window / s.lateral_step < 1.5)
+    r.fail("fit_window", "fewer than 4 points inside the window at this lateral step");
+  s.trim_lower = r.boolean_or("trim_lower", true);
+  s.neighbor_skin = r.has("neighbor_skin") ? r.positive("neighbor_skin") : 2.0;
+  if (r.has("interaction")) s.interaction_override = r.map("interaction");
+  r.allow("description");
+  r.reject_unknown();
+  return s;
+}
+
+}  // namespace oxfric::probe
