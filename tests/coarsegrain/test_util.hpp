@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace cgtest {
 namespace fs = std::filesystem;
@@ -15,6 +16,18 @@ inline std::string data(const std::string& rel) { return (source_dir() / "data" 
 inline std::string preset() { return data("presets/paper-k.yaml"); }
 inline std::string system_file(const std::string& name) { return data("systems/" + name + ".yaml"); }
 
+// Folders made by temp_dir(), removed when the test program exits.
+inline std::vector<fs::path>& made_dirs() {
+  static struct Cleaner {
+    std::vector<fs::path> dirs;
+    ~Cleaner() {
+      std::error_code ec;
+      for (const auto& d : dirs) fs::remove_all(d, ec);
+    }
+  } cleaner;
+  return cleaner.dirs;
+}
+
 // A fresh, empty folder per test.
 inline fs::path temp_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
@@ -23,6 +36,7 @@ inline fs::path temp_dir() {
                 info->name());
   fs::remove_all(d);
   fs::create_directories(d);
+  made_dirs().push_back(d);
   return d;
 }
 inline void write(const fs::path& p, const std::string& s) {
