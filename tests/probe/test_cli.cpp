@@ -95,8 +95,8 @@ TEST(ProbeCli, NonNeutralCell) {
 
 TEST(ProbeCli, NoMinimumInRange) {
   auto d = oxfric::test::fresh_dir("cli");
-  // Deep in the repulsive wall: the energy only falls across 0.3-0.6 A.
-  expect_clean_failure(d, tiny_scene(corundum, clayff, "{start: 0.3, stop: 0.6, step: 0.01}"),
+  // Past the well (first minimum near 0.56 A): the energy only rises across 0.8-1.5 A.
+  expect_clean_failure(d, tiny_scene(corundum, clayff, "{start: 0.8, stop: 1.5, step: 0.01}"),
                        {"scene.yaml", "z_scan", "no minimum"});
 }
 
