@@ -145,7 +145,8 @@ std::vector<std::string> run(const Options& o) {
       j.out = (fs::path(o.out) / j.sys.name / "params.yaml").string();
     } else {
       std::error_code ec;
-      j.out = fs::is_directory(o.out, ec) ? (fs::path(o.out) / "params.yaml").string() : o.out;
+      const bool folder = fs::is_directory(o.out, ec) || o.out.back() == '/';
+      j.out = folder ? (fs::path(o.out) / "params.yaml").lexically_normal().string() : o.out;
     }
     jobs.push_back(std::move(j));
   }
@@ -213,8 +214,8 @@ void add_command(CLI::App& app) {
   sys->excludes(all);
   all->excludes(sys);
   sub->add_option("--out", opts->out,
-                  "Output params.yaml (with --system; an existing folder gets "
-                  "FOLDER/params.yaml) or output folder (with --all)")
+                  "Output params.yaml (with --system; an existing folder or a path ending "
+                  "in '/' gets FOLDER/params.yaml) or output folder (with --all)")
       ->required()
       ->type_name("PATH");
   sub->add_option("--unit-factor", opts->unit_factor,

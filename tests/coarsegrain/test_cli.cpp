@@ -47,6 +47,14 @@ TEST(coarsegrain_Cli, OneSystemWritesParamsYaml) {
   EXPECT_EQ(n, 1);
 }
 
+TEST(coarsegrain_Cli, AFolderOutGetsParamsYamlInside) {
+  auto dir = temp_dir();
+  parse({"--k", preset(), "--system", system_file("A1500"), "--out", (dir / "new").string() + "/"});
+  EXPECT_EQ(read_params((dir / "new" / "params.yaml").string()).system, "A1500");
+  parse({"--k", preset(), "--system", system_file("A3000"), "--out", dir.string()});
+  EXPECT_EQ(read_params((dir / "params.yaml").string()).system, "A3000");
+}
+
 TEST(coarsegrain_Cli, UnitFactorPaperSwapsTheConventions) {
   auto dir = temp_dir();
   std::string out = (dir / "params.yaml").string();
