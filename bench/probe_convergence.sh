@@ -3,6 +3,7 @@
 # Coulomb settings against wall time, with the paper-size DSF run and a PPPM run as
 # references. Prints a Markdown table (docs/probe-convergence.md holds a copy).
 #   bash bench/probe_convergence.sh [build/bin/oxfric] [ranks]
+# FULL=1 adds PPPM at the paper size (~10 min); ONLY=<run name> runs one row.
 set -euo pipefail
 OXFRIC=${1:-build/bin/oxfric}
 RANKS=${2:-1}
@@ -34,6 +35,7 @@ percell() { sed -n "/^per_surface_cell:/,/^[a-z]/s/^  $2: {value: \([^,]*\), err
 echo "| run | upper / lower cells | Coulomb | atoms evaluated | k_x per cell (eV/A^2) | k_y per cell (eV/A^2) | z_min (A) | wall (s) |"
 echo "|---|---|---|---|---|---|---|---|"
 run() {  # name upper lower coulomb-yaml label
+  if [ -n "${ONLY:-}" ] && [ "$1" != "$ONLY" ]; then return; fi
   scene "$1" "$2" "$3" "$4"
   local t0 t1
   t0=$(date +%s.%N)
@@ -42,7 +44,7 @@ run() {  # name upper lower coulomb-yaml label
   local p="$WORK/$1/probe.yaml"
   read -r kx kxe < <(percell "$p" k_x)
   read -r ky kye < <(percell "$p" k_y)
-  read -r z ze < <(val "$p" z_min)
+  read -r z ze < <(sed -n "s/^  atom_planes: {value: \([^,]*\), error: \([^,]*\),.*/\1 \2/p" "$p")
   local n; n=$(sed -n 's/^  lower_atoms_evaluated: //p' "$p"); local u; u=$(sed -n 's/^  upper_atoms: //p' "$p")
   printf "| %s | %s / %s | %s | %s | %.4f ± %.4f | %.4f ± %.4f | %.3f ± %.3f | %.1f |\n" \
     "$1" "$2" "$3" "$5" "$((n + u))" "$kx" "$kxe" "$ky" "$kye" "$z" "$ze" "$(echo "$t1 - $t0" | bc)"
@@ -56,3 +58,7 @@ run s2-dsf10 "[4, 2, 1]" "[12, 6, 2]" '{lj_cutoff: 10.0, coulomb: {method: dsf, 
 run s2-dsf16 "[4, 2, 1]" "[12, 6, 2]" '{lj_cutoff: 12.0, coulomb: {method: dsf, cutoff: 16.0, alpha: 0.15}}' "DSF 16 A"
 run s2-dsf24 "[4, 2, 1]" "[12, 6, 2]" '{lj_cutoff: 12.0, coulomb: {method: dsf, cutoff: 24.0, alpha: 0.1}}' "DSF 24 A"
 run s2-pppm "[4, 2, 1]" "[12, 6, 2]" '{lj_cutoff: 12.0, coulomb: {method: pppm, cutoff: 12.0, accuracy: 1.0e-5}}' "PPPM 1e-5 (reference)"
+if [ "${FULL:-0}" = 1 ]; then
+  # ~10 minutes: PPPM on the full 390 000-atom paper-size system (no trimming possible).
+  run s3-pppm "[10, 5, 2]" "[40, 20, 8]" '{lj_cutoff: 12.0, coulomb: {method: pppm, cutoff: 12.0, accuracy: 1.0e-5}}' "PPPM 1e-5, paper size"
+fi
