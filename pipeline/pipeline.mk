@@ -6,7 +6,10 @@
 PROBE_SCENE  ?= data/scenes/probe-small.yaml
 SYSTEM       ?= data/systems/A3000.yaml
 SPH_SCENE    ?= data/scenes/sph-default.yaml
-PROBE_INPUTS := $(PROBE_SCENE) $(shell sed -n 's/^ *\(cif\|forcefield\|upper_cif\|lower_cif\): *\(.*\)$$/\2/p' $(PROBE_SCENE) 2>/dev/null)
+# The scene's cif and forcefield paths are relative to the scene file.
+PROBE_INPUTS := $(PROBE_SCENE) $(addprefix $(dir $(PROBE_SCENE)),$(shell sed -n 's/^\(cif\|forcefield\): *\([^ #]*\).*$$/\2/p' $(PROBE_SCENE) 2>/dev/null))
+# coarsegrain reads the system's material file from data/materials/.
+SYSTEM_INPUTS := $(SYSTEM) $(wildcard data/materials/*.yaml)
 
 default-run: build $(RUNS)/sph/summary.yaml
 	@echo "== friction coefficient (from $(RUNS)/sph/summary.yaml) =="
@@ -15,7 +18,7 @@ default-run: build $(RUNS)/sph/summary.yaml
 $(RUNS)/probe/probe.yaml: $(PROBE_INPUTS) | build
 	$(OXFRIC) probe --scene $(PROBE_SCENE) --out $(RUNS)/probe
 
-$(RUNS)/params.yaml: $(RUNS)/probe/probe.yaml $(SYSTEM) | build
+$(RUNS)/params.yaml: $(RUNS)/probe/probe.yaml $(SYSTEM_INPUTS) | build
 	$(OXFRIC) coarsegrain --k $(RUNS)/probe/probe.yaml --system $(SYSTEM) --out $@
 
 $(RUNS)/sph/summary.yaml: $(RUNS)/params.yaml $(SPH_SCENE) | build
