@@ -1,1 +1,5 @@
-# tests for the sph stage are added with oxfric_add_gtest()
+# tests for the sph stage (labels: fast = seconds, also under ASan+UBSan; slow = heavier)
+oxfric_add_gtest(test_sph_kernel SOURCES test_sph_kernel.cpp LIBS oxfric_sph LABEL fast)
+oxfric_add_gtest(test_sph_solver SOURCES test_sph_solver.cpp LIBS oxfric_sph LABEL fast)
+oxfric_add_gtest(test_sph_stability SOURCES test_sph_stability.cpp LIBS oxfric_sph LABEL fast)
+oxfric_add_gtest(test_sph_wave SOURCES test_sph_wave.cpp LIBS oxfric_sph LABEL slow)

@@ -1,0 +1,70 @@
+# oxfric SPH scene: the default sliding run (paper sec. 2.2 and 2.4).
+# Every key the paper leaves open is here with its default and the reason; docs/sph.md has
+# the equations. SI units throughout. Any key can be overridden: oxfric sph ... --set key=value
+schema: oxfric/sph-scene
+version: 1
+description: "paper default: x sliding, Kz/Kx = 0.05, V = 100 m/s, gamma_dis = 1e7 1/s, 100 ps output"
+
+# --- sliding (given by the paper) ---
+sliding_direction: x        # x or y; for y the roles of x and y in eqs. (4), (5), (7) swap
+kz_over_kx: 0.05            # K_z = ratio * K_x (the paper scans 0.01-0.12)
+velocity: 100.0             # V, m/s
+gamma_dis: 1.0e7            # 1/s, eq. (4)
+start: moving               # moving: slider and anchors start at V. The damping time 1/gamma_dis
+                            # = 100 ns is a whole 10 um slide: a slider started at rest would lag
+                            # its anchors by micrometres and never settle. (rest | ramp possible)
+ramp_time: 1.0e-8           # s, only for start: ramp (V rises linearly to V over it)
+
+# --- run length, sampling, statistics ---
+time_step: 1.0e-10          # the paper's 100 ps: the output/sampling interval. The explicit step
+                            # is limited to a few tens of ps (CFL); see time_step_policy.
+time_step_policy: substep   # substep: integrate with time_step / n, n = ceil(time_step / stable);
+                            # refuse: stop with a message naming the limit if time_step > stable
+settle_distance: 2.0e-6     # m of sliding excluded from the means: the initial overlap of the
+                            # contact layers (h > gap) launches elastic waves that decay in ~1 ns;
+                            # 2 um (20 ns) is more than a lattice period of the coarsest system
+slide_distance: 1.0e-5      # m measured after settling, rounded up to whole lattice periods
+block_periods: 1            # lattice periods per block of the block average (error estimate)
+target_error: 0.0           # stop early when COF error <= target_error * |COF| (0: never)
+min_blocks: 4               # blocks needed before target_error may stop the run
+
+# --- SPH choices the paper leaves open ---
+eos: linear                 # p = p_bg + K (rho/rho0 - 1); strains are ~1e-5, where every EOS
+                            # form agrees; linear does not use u (murnaghan: n = murnaghan_n)
+murnaghan_n: 4.0            # K' of corundum-type oxides is ~4
+bulk_modulus: params        # Pa, or 'params' = params.yaml material.bulk_modulus
+background_pressure: 3.0e6  # Pa: the paper's "external pressure of 3 MPa" read as a background
+                            # pressure in the EOS (3 MPa over the slider would be ~3 mN, far
+                            # above the uN interface forces, so it cannot be a load)
+h_factor: 1.2               # h = h_factor * max(|l_a|, |l_b|, |l_c|): tied to the largest lattice
+                            # spacing (not the particle volume) so that h > |l_c| = gap in every
+                            # system (A1000: h = 0.857 um > gap 0.7145 um)
+cutoff: 2.5                 # kernel cut-off in units of h; the Gaussian is -0.3% of its peak
+                            # there (but its truncated integral is 1.028: see docs/sph.md)
+alpha: 1.0                  # Monaghan viscosity, the usual constants
+beta: 2.0
+eta2: 0.01                  # eta^2 / h^2 in mu_ij
+gradient_correction: true   # L = M^-1 kernel-gradient correction: the bodies are 10 layers thin,
+                            # every particle is within the cut-off of a free surface, and the
+                            # truncated kernel's moment M is 1.11 I even in the bulk at 2.5 h
+momentum_correction: false # L in the momentum equation too (Bonet-Lok form): blew up within
+                            # ~100 steps in the stability tests (corner particles), so off
+energy_equation: auto       # auto: off (neither EOS uses u, no output asks for it) | on | off
+slider_fixed_layers: 0      # the paper holds no layer fixed: the PT springs (5) hold the slider,
+substrate_fixed_layers: 0   # the dissipation force (4) holds the substrate (drift ~F/(M gamma))
+
+# --- stability ---
+cfl: 0.35                   # dt <= cfl * h / (c_s + max relative speed), c_s = sqrt((K+4G/3)/rho);
+                            # measured limit between 0.4 (stable) and 0.5 (blows up) with alpha = 1.
+                            # A3000: stable 55 ps -> 2 sub-steps of 50 ps per 100 ps output
+spring_safety: 0.25         # dt <= spring_safety * 2 / omega_max, omega^2 = (K + n K_int,max) / m
+damping_safety: 0.25        # dt <= damping_safety * 2 / gamma_dis
+speed_guard: 0.05           # stop (blow-up) when a particle moves faster than this * c_s
+                            # relative to its drive (real relative speeds are ~mm/s)
+# --- neighbour search ---
+skin: 0.1                   # inner list skin (units of h): elastic bodies barely rearrange
+contact_skin: 0.2           # interface list skin (units of h): rebuilt every ~3 ns at 100 m/s
+
+# --- output ---
+progress: true              # live progress line on stderr (step, distance, COF +- error, ETA)
+write_final_state: false    # RUN/final_state.csv (a snapshot) only when asked

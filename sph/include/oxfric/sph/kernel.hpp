@@ -1,0 +1,49 @@
+#pragma once
+// The paper's Gaussian kernel (sec. 2.2):
+//   W(r, h) = (5/2 - q^2) exp(-q^2) / (pi^{3/2} h^3),  q = r / h,
+// truncated at r = cutoff * h. Gradient taken with respect to r_i with r_ij = r_i - r_j:
+//   grad_i W = (dW/dr / r) r_ij,  dW/dr / r = -2 (7/2 - q^2) exp(-q^2) / (pi^{3/2} h^5).
+// W is normalised over all space (int W d^3r = 1); it changes sign at q = sqrt(5/2) ~ 1.58
+// and its derivative changes sign at q = sqrt(7/2) ~ 1.87.
+#include <cmath>
+
+namespace oxfric::sph {
+
+inline constexpr double kPi = 3.14159265358979323846;
+
+struct GaussianKernel {
+  double h = 1;       // smoothing length, m
+  double cutoff = 3;  // in units of h
+
+  GaussianKernel() = default;
+  GaussianKernel(double h_, double cutoff_) : h(h_), cutoff(cutoff_) {}
+
+  double norm() const { return 1.0 / (std::pow(kPi, 1.5) * h * h * h); }
+  double radius() const { return cutoff * h; }
+  // W(r); zero beyond the cut-off.
+  double W(double r) const {
+    const double q = r / h;
+    if (q >= cutoff) return 0.0;
+    return norm() * (2.5 - q * q) * std::exp(-q * q);
+  }
+  // dW/dr.
+  double dWdr(double r) const {
+    const double q = r / h;
+    if (q >= cutoff) return 0.0;
+    return -2.0 * q * (3.5 - q * q) * std::exp(-q * q) * norm() / h;
+  }
+  // (dW/dr)/r, finite at r = 0: multiply by r_ij to get grad_i W.
+  double dWdr_over_r(double r2) const {
+    const double q2 = r2 / (h * h);
+    if (q2 >= cutoff * cutoff) return 0.0;
+    return -2.0 * (3.5 - q2) * std::exp(-q2) * norm() / (h * h);
+  }
+};
+
+// 4 pi int_0^{qc} (5/2 - q^2) exp(-q^2) q^2 dq / pi^{3/2}: the fraction of the kernel's unit
+// integral kept by the truncation (analytic; 1 - this is the truncation error).
+double kernel_truncated_integral(double cutoff);
+// The kernel's value at the cut-off relative to its peak W(0).
+inline double kernel_relative_value_at(double q) { return (2.5 - q * q) * std::exp(-q * q) / 2.5; }
+
+}  // namespace oxfric::sph

@@ -1,0 +1,69 @@
+#pragma once
+// The SPH scene: every numeric choice the paper leaves open, with its default
+// (data/scenes/sph-default.yaml and docs/sph.md give the reasons). SI units.
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "oxfric/sph/physics.hpp"
+
+namespace oxfric::sph {
+
+inline constexpr const char* kSceneSchema = "oxfric/sph-scene";
+inline constexpr int kSceneVersion = 1;
+
+struct Scene {
+  // sliding (paper sec. 2.2, 2.4)
+  std::string sliding_direction = "x";  // x or y
+  double kz_over_kx = 0.05;             // K_z = ratio * K_x
+  double velocity = 100.0;              // V, m/s
+  double gamma_dis = 1.0e7;             // 1/s
+  std::string start = "moving";         // moving | rest | ramp
+  double ramp_time = 1.0e-8;            // s (start: ramp)
+  // run length and sampling
+  double time_step = 1.0e-10;           // the paper's step = output/sampling interval, s
+  std::string time_step_policy = "substep";  // substep | refuse
+  double settle_distance = 2.0e-6;      // sliding excluded from the means, m
+  double slide_distance = 1.0e-5;       // measured sliding (rounded up to whole periods), m
+  long block_periods = 1;               // lattice periods per averaging block
+  double target_error = 0.0;            // stop when COF error <= this * |COF| (0: off)
+  long min_blocks = 4;                  // blocks before target_error may stop the run
+  // SPH (open choices)
+  std::string eos = "linear";           // linear | murnaghan
+  double murnaghan_n = 4.0;
+  double bulk_modulus = 0.0;            // Pa; 0 = params.yaml material.bulk_modulus
+  double background_pressure = 3.0e6;   // Pa: the paper's "external pressure"
+  double h_factor = 1.2;                // h = h_factor * max(|l_a|, |l_b|, |l_c|)
+  double cutoff = 2.5;                  // kernel cut-off, units of h
+  double alpha = 1.0, beta = 2.0, eta2 = 0.01;  // Monaghan viscosity
+  bool gradient_correction = true;      // kernel-gradient correction L = M^-1 of grad v
+  bool momentum_correction = false;     // L also in the momentum equation (unstable: off)
+  std::string energy_equation = "auto"; // auto | on | off
+  long slider_fixed_layers = 0;         // top layers of the slider moved rigidly with the anchor
+  long substrate_fixed_layers = 0;      // bottom layers of the substrate held at rest
+  // stability
+  double cfl = 0.35;                    // dt <= cfl h / (c_s + max relative speed)
+  double spring_safety = 0.25;          // dt <= spring_safety * 2 / omega_max
+  double damping_safety = 0.25;         // dt <= damping_safety * 2 / gamma
+  double speed_guard = 0.05;            // stop if a speed relative to its drive exceeds this * c_s
+  // neighbour search
+  double skin = 0.1;                    // inner neighbour-list skin, units of h
+  double contact_skin = 0.2;            // contact (interface) list skin, units of h
+  // output
+  bool progress = true;                 // live progress line on stderr
+  bool write_final_state = false;       // RUN/final_state.csv (a snapshot)
+
+  std::string file;  // where it came from ("" if built in code)
+};
+
+// Reads a scene file, applying "key=value" overrides (YAML scalars) first. Unknown keys,
+// wrong types and out-of-range values are InputErrors naming the file (or --set) and key.
+Scene read_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+// Checks the values of a scene built in code (same messages as read_scene).
+void validate_scene(const Scene& s, const std::string& file = "");
+// Writes every key (the chosen parameters) into a YAML map.
+void emit_scene(YAML::Emitter& out, const Scene& s);
+
+}  // namespace oxfric::sph

@@ -1,0 +1,172 @@
+#include "oxfric/sph/scene.hpp"
+
+#include <cmath>
+
+#include "oxfric/common/errors.hpp"
+#include "oxfric/common/format.hpp"
+#include "oxfric/common/yaml_reader.hpp"
+
+namespace oxfric::sph {
+
+namespace {
+
+void apply_overrides(YamlFile& f, const std::vector<std::string>& overrides) {
+  for (const auto& o : overrides) {
+    const auto eq = o.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError("--set", o, "expected key=value");
+    const std::string key = o.substr(0, eq), value = o.substr(eq + 1);
+    if (key == "schema" || key == "version")
+      throw InputError("--set", key, "cannot be overridden");
+    try {
+      f.root[key] = YAML::Load(value);
+    } catch (const YAML::Exception& e) {
+      throw InputError("--set", key, "value '" + value + "' is not a YAML scalar: " + e.msg);
+    }
+  }
+}
+
+}  // namespace
+
+void validate_scene(const Scene& s, const std::string& file) {
+  auto bad = [&](const std::string& key, const std::string& what) {
+    throw InputError(file, key, what);
+  };
+  auto pos = [&](const std::string& key, double v) {
+    if (!(v > 0)) bad(key, "must be > 0 (got " + format_number(v) + ")");
+  };
+  auto nonneg = [&](const std::string& key, double v) {
+    if (!(v >= 0)) bad(key, "must be >= 0 (got " + format_number(v) + ")");
+  };
+  if (s.sliding_direction != "x" && s.sliding_direction != "y")
+    bad("sliding_direction", "must be x or y (got '" + s.sliding_direction + "')");
+  nonneg("kz_over_kx", s.kz_over_kx);
+  nonneg("velocity", s.velocity);
+  nonneg("gamma_dis", s.gamma_dis);
+  if (s.start != "moving" && s.start != "rest" && s.start != "ramp")
+    bad("start", "must be moving, rest or ramp");
+  if (s.start == "ramp") pos("ramp_time", s.ramp_time);
+  pos("time_step", s.time_step);
+  if (s.time_step_policy != "substep" && s.time_step_policy != "refuse")
+    bad("time_step_policy", "must be substep or refuse");
+  nonneg("settle_distance", s.settle_distance);
+  pos("slide_distance", s.slide_distance);
+  if (s.block_periods < 1) bad("block_periods", "must be >= 1");
+  nonneg("target_error", s.target_error);
+  if (s.min_blocks < 2) bad("min_blocks", "must be >= 2");
+  if (s.eos != "linear" && s.eos != "murnaghan") bad("eos", "must be linear or murnaghan");
+  pos("murnaghan_n", s.murnaghan_n);
+  nonneg("bulk_modulus", s.bulk_modulus);
+  if (!std::isfinite(s.background_pressure)) bad("background_pressure", "must be finite");
+  pos("h_factor", s.h_factor);
+  if (!(s.cutoff >= 1.0 && s.cutoff <= 5.0)) bad("cutoff", "must be in [1, 5] (units of h)");
+  nonneg("alpha", s.alpha);
+  nonneg("beta", s.beta);
+  pos("eta2", s.eta2);
+  if (s.energy_equation != "auto" && s.energy_equation != "on" && s.energy_equation != "off")
+    bad("energy_equation", "must be auto, on or off");
+  if (s.slider_fixed_layers < 0) bad("slider_fixed_layers", "must be >= 0");
+  if (s.substrate_fixed_layers < 0) bad("substrate_fixed_layers", "must be >= 0");
+  pos("cfl", s.cfl);
+  pos("spring_safety", s.spring_safety);
+  pos("damping_safety", s.damping_safety);
+  nonneg("speed_guard", s.speed_guard);
+  pos("skin", s.skin);
+  pos("contact_skin", s.contact_skin);
+}
+
+Scene read_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  YamlFile f = load_yaml_file(path);
+  apply_overrides(f, overrides);
+  Reader r = Reader::root(f);
+  if (r.string("schema") != kSceneSchema)
+    r.fail("schema", std::string("expected '") + kSceneSchema + "'");
+  if (r.integer("version") != kSceneVersion)
+    r.fail("version", "expected " + std::to_string(kSceneVersion));
+  r.allow("description");
+  Scene s;
+  s.file = path;
+  s.sliding_direction = r.choice_or("sliding_direction", {"x", "y"}, s.sliding_direction);
+  s.kz_over_kx = r.number_or("kz_over_kx", s.kz_over_kx);
+  s.velocity = r.number_or("velocity", s.velocity);
+  s.gamma_dis = r.number_or("gamma_dis", s.gamma_dis);
+  s.start = r.choice_or("start", {"moving", "rest", "ramp"}, s.start);
+  s.ramp_time = r.number_or("ramp_time", s.ramp_time);
+  s.time_step = r.number_or("time_step", s.time_step);
+  s.time_step_policy = r.choice_or("time_step_policy", {"substep", "refuse"}, s.time_step_policy);
+  s.settle_distance = r.number_or("settle_distance", s.settle_distance);
+  s.slide_distance = r.number_or("slide_distance", s.slide_distance);
+  s.block_periods = r.integer_or("block_periods", s.block_periods);
+  s.target_error = r.number_or("target_error", s.target_error);
+  s.min_blocks = r.integer_or("min_blocks", s.min_blocks);
+  s.eos = r.choice_or("eos", {"linear", "murnaghan"}, s.eos);
+  s.murnaghan_n = r.number_or("murnaghan_n", s.murnaghan_n);
+  if (r.has("bulk_modulus")) {
+    const YAML::Node n = r.node()["bulk_modulus"];
+    if (n.IsScalar() && n.as<std::string>() == "params") s.bulk_modulus = 0;
+    else s.bulk_modulus = r.non_negative("bulk_modulus");
+  }
+  s.background_pressure = r.number_or("background_pressure", s.background_pressure);
+  s.h_factor = r.number_or("h_factor", s.h_factor);
+  s.cutoff = r.number_or("cutoff", s.cutoff);
+  s.alpha = r.number_or("alpha", s.alpha);
+  s.beta = r.number_or("beta", s.beta);
+  s.eta2 = r.number_or("eta2", s.eta2);
+  s.gradient_correction = r.boolean_or("gradient_correction", s.gradient_correction);
+  s.momentum_correction = r.boolean_or("momentum_correction", s.momentum_correction);
+  s.energy_equation = r.choice_or("energy_equation", {"auto", "on", "off"}, s.energy_equation);
+  s.slider_fixed_layers = r.integer_or("slider_fixed_layers", s.slider_fixed_layers);
+  s.substrate_fixed_layers = r.integer_or("substrate_fixed_layers", s.substrate_fixed_layers);
+  s.cfl = r.number_or("cfl", s.cfl);
+  s.spring_safety = r.number_or("spring_safety", s.spring_safety);
+  s.damping_safety = r.number_or("damping_safety", s.damping_safety);
+  s.speed_guard = r.number_or("speed_guard", s.speed_guard);
+  s.skin = r.number_or("skin", s.skin);
+  s.contact_skin = r.number_or("contact_skin", s.contact_skin);
+  s.progress = r.boolean_or("progress", s.progress);
+  s.write_final_state = r.boolean_or("write_final_state", s.write_final_state);
+  r.reject_unknown();
+  validate_scene(s, path);
+  return s;
+}
+
+void emit_scene(YAML::Emitter& o, const Scene& s) {
+  auto kv = [&](const char* k, const auto& v) { o << YAML::Key << k << YAML::Value << v; };
+  kv("sliding_direction", s.sliding_direction);
+  kv("kz_over_kx", s.kz_over_kx);
+  kv("velocity", s.velocity);
+  kv("gamma_dis", s.gamma_dis);
+  kv("start", s.start);
+  kv("ramp_time", s.ramp_time);
+  kv("time_step", s.time_step);
+  kv("time_step_policy", s.time_step_policy);
+  kv("settle_distance", s.settle_distance);
+  kv("slide_distance", s.slide_distance);
+  kv("block_periods", s.block_periods);
+  kv("target_error", s.target_error);
+  kv("min_blocks", s.min_blocks);
+  kv("eos", s.eos);
+  kv("murnaghan_n", s.murnaghan_n);
+  kv("bulk_modulus", s.bulk_modulus);
+  kv("background_pressure", s.background_pressure);
+  kv("h_factor", s.h_factor);
+  kv("cutoff", s.cutoff);
+  kv("alpha", s.alpha);
+  kv("beta", s.beta);
+  kv("eta2", s.eta2);
+  kv("gradient_correction", s.gradient_correction);
+  kv("momentum_correction", s.momentum_correction);
+  kv("energy_equation", s.energy_equation);
+  kv("slider_fixed_layers", s.slider_fixed_layers);
+  kv("substrate_fixed_layers", s.substrate_fixed_layers);
+  kv("cfl", s.cfl);
+  kv("spring_safety", s.spring_safety);
+  kv("damping_safety", s.damping_safety);
+  kv("speed_guard", s.speed_guard);
+  kv("skin", s.skin);
+  kv("contact_skin", s.contact_skin);
+  kv("progress", s.progress);
+  kv("write_final_state", s.write_final_state);
+}
+
+}  // namespace oxfric::sph
