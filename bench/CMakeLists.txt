@@ -1,1 +1,3 @@
-# benchmarks: see Makefile 'bench'
+# benchmarks: see Makefile 'bench' (bench/run.sh). They print figures; they are never tests.
+add_executable(sph_bench sph_bench.cpp)
+target_link_libraries(sph_bench PRIVATE oxfric_sph)

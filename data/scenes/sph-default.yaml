@@ -49,6 +49,8 @@ gradient_correction: true   # L = M^-1 kernel-gradient correction: the bodies ar
                             # truncated kernel's moment M is 1.11 I even in the bulk at 2.5 h
 momentum_correction: false # L in the momentum equation too (Bonet-Lok form): blew up within
                             # ~100 steps in the stability tests (corner particles), so off
+correction_interval: 10     # steps between recomputations of M (it depends on positions only;
+                            # strains are ~1e-6, so M changes by ~1e-6 between recomputations)
 energy_equation: auto       # auto: off (neither EOS uses u, no output asks for it) | on | off
 slider_fixed_layers: 0      # the paper holds no layer fixed: the PT springs (5) hold the slider,
 substrate_fixed_layers: 0   # the dissipation force (4) holds the substrate (drift ~F/(M gamma))
@@ -64,6 +66,8 @@ speed_guard: 0.05           # stop (blow-up) when a particle moves faster than t
 # --- neighbour search ---
 skin: 0.1                   # inner list skin (units of h): elastic bodies barely rearrange
 contact_skin: 0.2           # interface list skin (units of h): rebuilt every ~3 ns at 100 m/s
+neighbour_list: half        # half: each pair evaluated once, both sides updated (per-thread
+                            # buffers); full: each pair twice, gather only (slower: benchmark)
 
 # --- output ---
 progress: true              # live progress line on stderr (step, distance, COF +- error, ETA)

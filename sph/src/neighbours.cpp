@@ -67,7 +67,7 @@ struct Grid {
 
 void build_inner_list(NeighbourList& list, const std::vector<std::size_t>& body_begin,
                       const std::vector<std::size_t>& body_end, const double* x, const double* y,
-                      const double* z, std::size_t n, double radius) {
+                      const double* z, std::size_t n, double radius, bool half) {
   list.radius = radius;
   list.start.assign(n + 1, 0);
   const double r2max = radius * radius;
@@ -82,7 +82,7 @@ void build_inner_list(NeighbourList& list, const std::vector<std::size_t>& body_
     for (std::size_t i = lo; i < hi; ++i) {
       auto& out = per[i];
       g.visit(x[i], y[i], z[i], [&](std::uint32_t j) {
-        if (j <= i) return;
+        if (half ? j <= i : j == i) return;
         const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
         if (dx * dx + dy * dy + dz * dz < r2max) out.push_back(j);
       });

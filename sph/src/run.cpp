@@ -145,6 +145,8 @@ RunSetup make_setup(const coarsegrain::Params& P, const Scene& sc, const std::st
   m.eta2 = sc.eta2;
   m.gradient_correction = sc.gradient_correction;
   m.momentum_correction = sc.momentum_correction;
+  m.correction_interval = sc.correction_interval;
+  m.full_list = sc.neighbour_list == "full";
   m.energy_equation = sc.energy_equation == "on";  // neither EOS uses u: 'auto' means off
   m.gamma_dis = sc.gamma_dis;
   m.K_pt = P.K.value;

@@ -73,6 +73,9 @@ void validate_scene(const Scene& s, const std::string& file) {
   nonneg("speed_guard", s.speed_guard);
   pos("skin", s.skin);
   pos("contact_skin", s.contact_skin);
+  if (s.correction_interval < 1) bad("correction_interval", "must be >= 1");
+  if (s.neighbour_list != "half" && s.neighbour_list != "full")
+    bad("neighbour_list", "must be half or full");
 }
 
 Scene read_scene(const std::string& path, const std::vector<std::string>& overrides) {
@@ -114,6 +117,7 @@ Scene read_scene(const std::string& path, const std::vector<std::string>& overri
   s.eta2 = r.number_or("eta2", s.eta2);
   s.gradient_correction = r.boolean_or("gradient_correction", s.gradient_correction);
   s.momentum_correction = r.boolean_or("momentum_correction", s.momentum_correction);
+  s.correction_interval = r.integer_or("correction_interval", s.correction_interval);
   s.energy_equation = r.choice_or("energy_equation", {"auto", "on", "off"}, s.energy_equation);
   s.slider_fixed_layers = r.integer_or("slider_fixed_layers", s.slider_fixed_layers);
   s.substrate_fixed_layers = r.integer_or("substrate_fixed_layers", s.substrate_fixed_layers);
@@ -123,6 +127,7 @@ Scene read_scene(const std::string& path, const std::vector<std::string>& overri
   s.speed_guard = r.number_or("speed_guard", s.speed_guard);
   s.skin = r.number_or("skin", s.skin);
   s.contact_skin = r.number_or("contact_skin", s.contact_skin);
+  s.neighbour_list = r.choice_or("neighbour_list", {"half", "full"}, s.neighbour_list);
   s.progress = r.boolean_or("progress", s.progress);
   s.write_final_state = r.boolean_or("write_final_state", s.write_final_state);
   r.reject_unknown();
@@ -156,6 +161,7 @@ void emit_scene(YAML::Emitter& o, const Scene& s) {
   kv("eta2", s.eta2);
   kv("gradient_correction", s.gradient_correction);
   kv("momentum_correction", s.momentum_correction);
+  kv("correction_interval", s.correction_interval);
   kv("energy_equation", s.energy_equation);
   kv("slider_fixed_layers", s.slider_fixed_layers);
   kv("substrate_fixed_layers", s.substrate_fixed_layers);
@@ -165,6 +171,7 @@ void emit_scene(YAML::Emitter& o, const Scene& s) {
   kv("speed_guard", s.speed_guard);
   kv("skin", s.skin);
   kv("contact_skin", s.contact_skin);
+  kv("neighbour_list", s.neighbour_list);
   kv("progress", s.progress);
   kv("write_final_state", s.write_final_state);
 }

@@ -16,6 +16,7 @@
 namespace oxfric::sph {
 
 namespace {
+constexpr std::size_t kTableSize = 16384;
 constexpr int PK = 20;  // packed per-particle record for the pair loop
 constexpr int NA = 20;  // per-particle accumulators: a(3) du drho G(9) M(6)
 enum : int { P_X = 0, P_Y, P_Z, P_M, P_VX, P_VY, P_VZ, P_V, P_B, P_RHO = 17 };
@@ -194,6 +195,7 @@ void Solver::initialise() {
   Particles& p = sys_.p;
   apply_fixed(p.cur, t_);
   counters_ = Counters{};
+  eval_count_ = 0;
   inner_.start.clear();
   contact_.built = false;
   check_lists(p.cur);
@@ -257,7 +259,7 @@ void Solver::check_lists(const State& s) {
       hi.push_back(b.end);
     }
     build_inner_list(inner_, lo, hi, s.x.data(), s.y.data(), s.z.data(), n,
-                     model_.kernel.radius() + model_.skin * h);
+                     model_.kernel.radius() + model_.skin * h, !model_.full_list);
     ++counters_.inner_rebuilds;
   }
   if (!model_.interface) return;
@@ -307,6 +309,142 @@ long Solver::contact_pass(const State& s, std::vector<double>& fx, std::vector<d
   return clamps;
 }
 
+namespace {
+struct PairCtx {
+  const std::uint32_t* start;
+  const std::uint32_t* nbr;
+  const double* pk;
+  const double* tab;
+  double tab_scale, gfac, rc2, h, c, alpha, beta, eta2h2;
+  bool visc, corr, energy;
+  std::size_t n;
+};
+
+// The pair loop. Half: list holds j > i, both sides updated, j side into the thread's buffer.
+// Full: list holds every j != i, only the i side is accumulated (pairs evaluated twice).
+template <bool Half, bool WithM, bool Energy>
+double pair_loop(const PairCtx& C, std::vector<std::vector<double>>& acc, int nthreads,
+                 bool parallel, int& team) {
+  const std::uint32_t* start = C.start;
+  const std::uint32_t* nbr = C.nbr;
+  const double* pk = C.pk;
+  const double* tab = C.tab;
+  const double tab_scale = C.tab_scale, gfac = C.gfac, rc2 = C.rc2, h = C.h, c = C.c;
+  const double alpha = C.alpha, beta = C.beta, eta2h2 = C.eta2h2;
+  const bool visc = C.visc, corr = C.corr;
+  constexpr bool energy = Energy;
+  const std::size_t n = C.n;
+  double pairs = 0;
+  team = 1;
+#pragma omp parallel num_threads(nthreads) reduction(+ : pairs) if (parallel)
+  {
+#pragma omp single
+    team = omp_get_num_threads();
+    const int tid = omp_get_thread_num();
+    auto& buf = acc[Half ? static_cast<std::size_t>(tid) : 0];
+    if (Half) {
+      buf.assign(n * NA, 0.0);
+    } else {
+#pragma omp single
+      buf.resize(n * NA);
+    }
+    double* A = buf.data();
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double* qi = pk + i * PK;
+      const double xi = qi[P_X], yi = qi[P_Y], zi = qi[P_Z], mi = qi[P_M];
+      const double vxi = qi[P_VX], vyi = qi[P_VY], vzi = qi[P_VZ], Vi = qi[P_V];
+      const double* Bi = qi + P_B;
+      const double rhoi = qi[P_RHO];
+      double ax = 0, ay = 0, az = 0, du = 0, dr = 0;
+      double g00 = 0, g01 = 0, g02 = 0, g10 = 0, g11 = 0, g12 = 0, g20 = 0, g21 = 0, g22 = 0;
+      double m00 = 0, m11 = 0, m22 = 0, m01 = 0, m02 = 0, m12 = 0;
+      long cnt = 0;
+      for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
+        const std::uint32_t j = nbr[k];
+        const double* qj = pk + static_cast<std::size_t>(j) * PK;
+        const double dx = xi - qj[P_X], dy = yi - qj[P_Y], dz = zi - qj[P_Z];
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 >= rc2) continue;
+        ++cnt;
+        // (7/2 - q^2) e^{-q^2} from a table, linear in q^2 (error < 1e-7 of its peak)
+        const double tq = r2 * tab_scale;
+        const std::size_t k0 = static_cast<std::size_t>(tq);
+        const double fr = tq - static_cast<double>(k0);
+        const double fw = gfac * (tab[k0] + fr * (tab[k0 + 1] - tab[k0]));
+        const double gx = fw * dx, gy = fw * dy, gz = fw * dz;  // grad_i W
+        const double dvx = vxi - qj[P_VX], dvy = vyi - qj[P_VY], dvz = vzi - qj[P_VZ];
+        double pi = 0;
+        if (visc) {  // branch-free: Pi = 0 for receding pairs (vr >= 0)
+          // Pi = (-alpha c mu + beta mu^2) / rho_mean, mu = h min(vr, 0) / (r^2 + eta^2 h^2)
+          const double vr = std::min(dvx * dx + dvy * dy + dvz * dz, 0.0);
+          const double den = r2 + eta2h2, hv = h * vr;
+          pi = 2.0 * hv * (beta * hv - alpha * c * den) / (den * den * (rhoi + qj[P_RHO]));
+        }
+        const double* Bj = qj + P_B;
+        const double fx = (Bi[0] + Bj[0] - pi) * gx + (Bi[1] + Bj[1]) * gy + (Bi[2] + Bj[2]) * gz;
+        const double fy = (Bi[3] + Bj[3]) * gx + (Bi[4] + Bj[4] - pi) * gy + (Bi[5] + Bj[5]) * gz;
+        const double fz = (Bi[6] + Bj[6]) * gx + (Bi[7] + Bj[7]) * gy + (Bi[8] + Bj[8] - pi) * gz;
+        const double mj = qj[P_M], Vj = qj[P_V];
+        ax += mj * fx;
+        ay += mj * fy;
+        az += mj * fz;
+        const double t00 = dvx * gx, t01 = dvx * gy, t02 = dvx * gz;
+        const double t10 = dvy * gx, t11 = dvy * gy, t12 = dvy * gz;
+        const double t20 = dvz * gx, t21 = dvz * gy, t22 = dvz * gz;
+        g00 -= Vj * t00; g01 -= Vj * t01; g02 -= Vj * t02;
+        g10 -= Vj * t10; g11 -= Vj * t11; g12 -= Vj * t12;
+        g20 -= Vj * t20; g21 -= Vj * t21; g22 -= Vj * t22;
+        double w = 0, dvg = 0;
+        if constexpr (Energy) {
+          w = -0.5 * (dvx * fx + dvy * fy + dvz * fz);
+          du += mj * w;
+        }
+        if (!corr) {
+          dvg = dvx * gx + dvy * gy + dvz * gz;
+          dr += mj * dvg;
+        }
+        double s00 = 0, s11 = 0, s22 = 0, s01 = 0, s02 = 0, s12 = 0;
+        if (WithM) {  // M = sum V (r_j - r_i) (x) g = -fw r_ij (x) r_ij V
+          s00 = fw * dx * dx; s11 = fw * dy * dy; s22 = fw * dz * dz;
+          s01 = fw * dx * dy; s02 = fw * dx * dz; s12 = fw * dy * dz;
+          m00 -= Vj * s00; m11 -= Vj * s11; m22 -= Vj * s22;
+          m01 -= Vj * s01; m02 -= Vj * s02; m12 -= Vj * s12;
+        }
+        if constexpr (Half) {
+          double* Aj = A + static_cast<std::size_t>(j) * NA;
+          Aj[A_AX] -= mi * fx;
+          Aj[A_AY] -= mi * fy;
+          Aj[A_AZ] -= mi * fz;
+          if constexpr (Energy) Aj[A_DU] += mi * w;
+          if (!corr) Aj[A_DRHO] += mi * dvg;
+          double* Gj = Aj + A_G;
+          Gj[0] -= Vi * t00; Gj[1] -= Vi * t01; Gj[2] -= Vi * t02;
+          Gj[3] -= Vi * t10; Gj[4] -= Vi * t11; Gj[5] -= Vi * t12;
+          Gj[6] -= Vi * t20; Gj[7] -= Vi * t21; Gj[8] -= Vi * t22;
+          if constexpr (WithM) {
+            double* Mj = Aj + A_M;
+            Mj[0] -= Vi * s00; Mj[1] -= Vi * s11; Mj[2] -= Vi * s22;
+            Mj[3] -= Vi * s01; Mj[4] -= Vi * s02; Mj[5] -= Vi * s12;
+          }
+        }
+      }
+      double* Ai = A + i * NA;
+      const double vals[NA] = {ax, ay, az, du, dr, g00, g01, g02, g10, g11, g12, g20, g21, g22,
+                               m00, m11, m22, m01, m02, m12};
+      if constexpr (Half) {
+        for (int q = 0; q < NA; ++q) Ai[q] += vals[q];
+      } else {
+        for (int q = 0; q < NA; ++q) Ai[q] = vals[q];
+      }
+      pairs += (Half ? 2.0 : 1.0) * static_cast<double>(cnt);
+    }
+  }
+  if (!Half) team = 1;  // one shared buffer
+  return pairs;
+}
+}  // namespace
+
 void Solver::compute_rates(const State& s, double t) {
   Particles& p = sys_.p;
   Rates& R = p.rates;
@@ -352,109 +490,39 @@ void Solver::compute_rates(const State& s, double t) {
     q[P_RHO] = rho;
   }
 
-  // 2. pair loop over the half list: each pair once, both sides into per-thread buffers.
-  const std::uint32_t* start = inner_.start.data();
-  const std::uint32_t* nbr = inner_.nbr.data();
-  const double* pk = pack_.data();
-  double pairs = 0;
-  const int nthreads = static_cast<int>(acc_.size());
-  int team = 1;  // threads that really ran the pair loop (their buffers are summed)
-#pragma omp parallel num_threads(nthreads) reduction(+ : pairs) if (n >= model_.parallel_min)
-  {
-#pragma omp single
-    team = omp_get_num_threads();
-    const int tid = omp_get_thread_num();
-    auto& buf = acc_[static_cast<std::size_t>(tid)];
-    buf.assign(n * NA, 0.0);
-    double* A = buf.data();
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      const double* qi = pk + i * PK;
-      const double xi = qi[P_X], yi = qi[P_Y], zi = qi[P_Z], mi = qi[P_M];
-      const double vxi = qi[P_VX], vyi = qi[P_VY], vzi = qi[P_VZ], Vi = qi[P_V];
-      const double* Bi = qi + P_B;
-      const double rhoi = qi[P_RHO];
-      double ax = 0, ay = 0, az = 0, du = 0, dr = 0;
-      double g00 = 0, g01 = 0, g02 = 0, g10 = 0, g11 = 0, g12 = 0, g20 = 0, g21 = 0, g22 = 0;
-      double m00 = 0, m11 = 0, m22 = 0, m01 = 0, m02 = 0, m12 = 0;
-      long cnt = 0;
-      for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
-        const std::uint32_t j = nbr[k];
-        const double* qj = pk + static_cast<std::size_t>(j) * PK;
-        const double dx = xi - qj[P_X], dy = yi - qj[P_Y], dz = zi - qj[P_Z];
-        const double r2 = dx * dx + dy * dy + dz * dz;
-        if (r2 >= rc2) continue;
-        ++cnt;
-        const double q2 = r2 * inv_h2;
-        const double fw = gfac * (3.5 - q2) * std::exp(-q2);
-        const double gx = fw * dx, gy = fw * dy, gz = fw * dz;  // grad_i W
-        const double dvx = vxi - qj[P_VX], dvy = vyi - qj[P_VY], dvz = vzi - qj[P_VZ];
-        double pi = 0;
-        if (visc) {
-          const double vr = dvx * dx + dvy * dy + dvz * dz;
-          if (vr < 0) {
-            const double mu = h * vr / (r2 + eta2h2);
-            pi = (-alpha * c * mu + beta * mu * mu) / (0.5 * (rhoi + qj[P_RHO]));
-          }
-        }
-        const double* Bj = qj + P_B;
-        const double fx = (Bi[0] + Bj[0] - pi) * gx + (Bi[1] + Bj[1]) * gy + (Bi[2] + Bj[2]) * gz;
-        const double fy = (Bi[3] + Bj[3]) * gx + (Bi[4] + Bj[4] - pi) * gy + (Bi[5] + Bj[5]) * gz;
-        const double fz = (Bi[6] + Bj[6]) * gx + (Bi[7] + Bj[7]) * gy + (Bi[8] + Bj[8] - pi) * gz;
-        const double mj = qj[P_M], Vj = qj[P_V];
-        ax += mj * fx;
-        ay += mj * fy;
-        az += mj * fz;
-        double* Aj = A + static_cast<std::size_t>(j) * NA;
-        Aj[A_AX] -= mi * fx;
-        Aj[A_AY] -= mi * fy;
-        Aj[A_AZ] -= mi * fz;
-        if (energy) {
-          const double w = -0.5 * (dvx * fx + dvy * fy + dvz * fz);
-          du += mj * w;
-          Aj[A_DU] += mi * w;
-        }
-        if (!corr) {
-          const double dvg = dvx * gx + dvy * gy + dvz * gz;
-          dr += mj * dvg;
-          Aj[A_DRHO] += mi * dvg;
-        }
-        // velocity gradient: -(v_ij (x) g) V_j for i, V_i for j
-        const double t00 = dvx * gx, t01 = dvx * gy, t02 = dvx * gz;
-        const double t10 = dvy * gx, t11 = dvy * gy, t12 = dvy * gz;
-        const double t20 = dvz * gx, t21 = dvz * gy, t22 = dvz * gz;
-        g00 -= Vj * t00; g01 -= Vj * t01; g02 -= Vj * t02;
-        g10 -= Vj * t10; g11 -= Vj * t11; g12 -= Vj * t12;
-        g20 -= Vj * t20; g21 -= Vj * t21; g22 -= Vj * t22;
-        double* Gj = Aj + A_G;
-        Gj[0] -= Vi * t00; Gj[1] -= Vi * t01; Gj[2] -= Vi * t02;
-        Gj[3] -= Vi * t10; Gj[4] -= Vi * t11; Gj[5] -= Vi * t12;
-        Gj[6] -= Vi * t20; Gj[7] -= Vi * t21; Gj[8] -= Vi * t22;
-        if (corr) {  // M = sum V (r_j - r_i) (x) g = -fw r_ij (x) r_ij V
-          const double s00 = fw * dx * dx, s11 = fw * dy * dy, s22 = fw * dz * dz;
-          const double s01 = fw * dx * dy, s02 = fw * dx * dz, s12 = fw * dy * dz;
-          m00 -= Vj * s00; m11 -= Vj * s11; m22 -= Vj * s22;
-          m01 -= Vj * s01; m02 -= Vj * s02; m12 -= Vj * s12;
-          double* Mj = Aj + A_M;
-          Mj[0] -= Vi * s00; Mj[1] -= Vi * s11; Mj[2] -= Vi * s22;
-          Mj[3] -= Vi * s01; Mj[4] -= Vi * s02; Mj[5] -= Vi * s12;
-        }
-      }
-      double* Ai = A + i * NA;
-      Ai[A_AX] += ax;
-      Ai[A_AY] += ay;
-      Ai[A_AZ] += az;
-      Ai[A_DU] += du;
-      Ai[A_DRHO] += dr;
-      double* Gi = Ai + A_G;
-      Gi[0] += g00; Gi[1] += g01; Gi[2] += g02;
-      Gi[3] += g10; Gi[4] += g11; Gi[5] += g12;
-      Gi[6] += g20; Gi[7] += g21; Gi[8] += g22;
-      double* Mi = Ai + A_M;
-      Mi[0] += m00; Mi[1] += m11; Mi[2] += m22;
-      Mi[3] += m01; Mi[4] += m02; Mi[5] += m12;
-      pairs += 2.0 * static_cast<double>(cnt);
+  // kernel-gradient table over q^2 in [0, cutoff^2] (built once)
+  if (ktab_.empty()) {
+    const double qc2 = M.kernel.cutoff * M.kernel.cutoff;
+    ktab_.resize(kTableSize + 2);
+    for (std::size_t k = 0; k < ktab_.size(); ++k) {
+      const double q2 = qc2 * static_cast<double>(k) / kTableSize;
+      ktab_[k] = (3.5 - q2) * std::exp(-q2);
     }
+  }
+  const double* tab = ktab_.data();
+  const double tab_scale = inv_h2 * kTableSize / (M.kernel.cutoff * M.kernel.cutoff);
+
+  // 2. pair loop (half list: each pair once, both sides; full list: gather only)
+  PairCtx C{inner_.start.data(), inner_.nbr.data(), pack_.data(), tab, tab_scale, gfac, rc2, h,
+            c, alpha, beta, eta2h2, visc, corr, energy, n};
+  const int nthreads = static_cast<int>(acc_.size());
+  int team = 1;
+  const bool par = n >= model_.parallel_min;
+  // M (hence L) depends on positions only: refreshed every correction_interval steps
+  const bool withM = corr && (eval_count_ % std::max(1L, model_.correction_interval) == 0 ||
+                              eval_count_ < 2);
+  ++eval_count_;
+  double pairs = 0;
+  if (model_.full_list) {
+    pairs = withM ? (energy ? pair_loop<false, true, true>(C, acc_, nthreads, par, team)
+                            : pair_loop<false, true, false>(C, acc_, nthreads, par, team))
+                  : (energy ? pair_loop<false, false, true>(C, acc_, nthreads, par, team)
+                            : pair_loop<false, false, false>(C, acc_, nthreads, par, team));
+  } else {
+    pairs = withM ? (energy ? pair_loop<true, true, true>(C, acc_, nthreads, par, team)
+                            : pair_loop<true, true, false>(C, acc_, nthreads, par, team))
+                  : (energy ? pair_loop<true, false, true>(C, acc_, nthreads, par, team)
+                            : pair_loop<true, false, false>(C, acc_, nthreads, par, team));
   }
   counters_.directed_pairs_last = pairs;
   counters_.directed_pairs_total += pairs;
@@ -480,7 +548,17 @@ void Solver::compute_rates(const State& s, double t) {
     Mat3 G;
     for (int r = 0; r < 3; ++r)
       for (int cc = 0; cc < 3; ++cc) G.m[r][cc] = a[A_G + 3 * r + cc];
-    if (corr) {
+    if (corr && !withM) {
+      const double L[3][3] = {{Lxx_[i], Lxy_[i], Lxz_[i]},
+                              {Lxy_[i], Lyy_[i], Lyz_[i]},
+                              {Lxz_[i], Lyz_[i], Lzz_[i]}};
+      Mat3 Gc;
+      for (int r = 0; r < 3; ++r)
+        for (int cc = 0; cc < 3; ++cc)
+          Gc.m[r][cc] = G.m[r][0] * L[0][cc] + G.m[r][1] * L[1][cc] + G.m[r][2] * L[2][cc];
+      G = Gc;
+      R.drho[i] = -s.rho[i] * (G.m[0][0] + G.m[1][1] + G.m[2][2]);
+    } else if (corr) {
       const double m00 = a[A_M], m11 = a[A_M + 1], m22 = a[A_M + 2], m01 = a[A_M + 3],
                    m02 = a[A_M + 4], m12 = a[A_M + 5];
       const double c00 = m11 * m22 - m12 * m12, c01 = m02 * m12 - m01 * m22,
@@ -542,7 +620,7 @@ void Solver::compute_rates(const State& s, double t) {
       }
     }
   }
-  counters_.singular_corrections = singular;
+  if (withM) counters_.singular_corrections = singular;
   if (bad.load() != std::numeric_limits<std::size_t>::max()) {
     const std::size_t i = bad.load();
     std::string q = "acceleration";

@@ -17,11 +17,11 @@ struct NeighbourList {
   std::size_t pairs() const { return nbr.size(); }
 };
 
-// Builds the half list for particles [begin, end) (one body) into list (appends ranges).
+// Builds the half list (j > i; or the full list, j != i) for particles [begin, end) (one body) into list (appends ranges).
 // Ranges of different bodies never mix. Positions are SoA arrays.
 void build_inner_list(NeighbourList& list, const std::vector<std::size_t>& body_begin,
                       const std::vector<std::size_t>& body_end, const double* x, const double* y,
-                      const double* z, std::size_t n, double radius);
+                      const double* z, std::size_t n, double radius, bool half = true);
 
 struct ContactList {
   std::vector<std::uint32_t> i, j;   // slider contact particle, substrate contact particle

@@ -40,6 +40,7 @@ struct Scene {
   double alpha = 1.0, beta = 2.0, eta2 = 0.01;  // Monaghan viscosity
   bool gradient_correction = true;      // kernel-gradient correction L = M^-1 of grad v
   bool momentum_correction = false;     // L also in the momentum equation (unstable: off)
+  long correction_interval = 10;        // steps between recomputations of M (positions only)
   std::string energy_equation = "auto"; // auto | on | off
   long slider_fixed_layers = 0;         // top layers of the slider moved rigidly with the anchor
   long substrate_fixed_layers = 0;      // bottom layers of the substrate held at rest
@@ -51,6 +52,7 @@ struct Scene {
   // neighbour search
   double skin = 0.1;                    // inner neighbour-list skin, units of h
   double contact_skin = 0.2;            // contact (interface) list skin, units of h
+  std::string neighbour_list = "half";  // half (each pair once) | full (each pair twice)
   // output
   bool progress = true;                 // live progress line on stderr
   bool write_final_state = false;       // RUN/final_state.csv (a snapshot)

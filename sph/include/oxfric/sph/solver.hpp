@@ -39,6 +39,12 @@ struct Model {
   // Systems smaller than this run serially: for a few thousand particles the OpenMP
   // fork/join and barrier cost (large on a loaded machine) exceeds the work.
   std::size_t parallel_min = 4096;
+  // Neighbour list: false = half list (each pair evaluated once, both sides updated through
+  // per-thread buffers), true = full list (each pair twice, gather only, no buffers).
+  bool full_list = false;
+  // The correction matrix M depends on positions only and elastic bodies barely deform:
+  // it is recomputed every correction_interval evaluations (1 = every step).
+  long correction_interval = 10;
 
   double drive_velocity(double t) const;  // V(t)
   double drive_distance(double t) const;  // X(t) = int_0^t V
@@ -123,10 +129,12 @@ class Solver {
   std::vector<double> Lxx_, Lyy_, Lzz_, Lxy_, Lxz_, Lyz_;  // correction L = M^-1 (lagged)
   std::vector<double> fix_, fiy_, fiz_;  // interface force per particle
   std::vector<double> pack_;             // per-step AoS copy for the pair loop
+  std::vector<double> ktab_;             // kernel-gradient table
   std::vector<std::vector<double>> acc_; // per-thread accumulation buffers
   State good_;
   double good_t_ = 0;
   long good_step_ = 0;
+  long eval_count_ = 0;
 };
 
 // Builds the paper's two-body system: slider centred over the substrate, lowest slider
