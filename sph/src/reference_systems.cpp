@@ -16,6 +16,9 @@ void set_body(coarsegrain::BodyLattice& b, int nx, int ny, int nz, const coarseg
   b.L_x = (nx - 1) * p.spacing_a;
   b.L_y = (ny - 1) * std::abs(p.l_b[1]);
   b.L_z = (nz - 1) * p.spacing_c;
+  b.span_x = (nx - 1) * p.spacing_a + (ny - 1) * std::abs(p.l_b[0]);
+  b.span_y = (ny - 1) * std::abs(p.l_b[1]);
+  b.span_z = (nz - 1) * p.spacing_c;
 }
 }  // namespace
 
@@ -49,6 +52,11 @@ coarsegrain::Params reference_params(const std::string& name) {
   p.unit_convention = "codata";
   p.K_x = {p.k_atom_x.value * p.eV_per_A2_in_N_per_m / p.n_x, 0, "N/m", ""};
   p.K_y = {p.k_atom_y.value * p.eV_per_A2_in_N_per_m / p.n_y, 0, "N/m", ""};
+  p.other_eV_per_A2_in_N_per_m = units::paper_eV_per_A2_in_N_per_m;
+  p.other_unit_convention = "paper";
+  p.K_x_other = {p.k_atom_x.value * 16.0 / p.n_x, 0, "N/m", ""};
+  p.K_y_other = {p.k_atom_y.value * 16.0 / p.n_y, 0, "N/m", ""};
+  p.lattice_source = "paper sec. 2.1";
   p.K = {al ? 0.060 : 0.070, 0, "N/m", al ? "Gan et al. [16]" : "Lower et al. [17]"};
   for (int r = 1; r <= 12; ++r) p.K_z.push_back({0.01 * r, 0.01 * r * p.K_x.value});
   p.l_a = {p.n_x * p.a, 0, 0};
@@ -63,6 +71,7 @@ coarsegrain::Params reference_params(const std::string& name) {
   set_body(p.slider, ns, ns, 10, p);
   set_body(p.substrate, nb, nb, 10, p);
   p.k_source_kind = "preset";
+  p.k_source_hash = "none";
   p.k_source_path = "(built in code: oxfric::sph::reference_params)";
   return p;
 }

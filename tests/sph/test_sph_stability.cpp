@@ -185,3 +185,16 @@ TEST(SphStability, EmptyContactIsRefused) {
     EXPECT_NE(std::string(e.what()).find("never act"), std::string::npos) << e.what();
   }
 }
+
+TEST(SphStability, RunsFromAParamsFileWrittenByCoarsegrain) {
+  // The params.yaml contract: write with the coarsegrain writer, read back, run.
+  const std::string dir = out_dir("params-file");
+  fs::create_directories(dir);
+  const std::string path = dir + "/params.yaml";
+  oxfric::coarsegrain::write_params(small_params(), path);
+  const oxfric::coarsegrain::Params p = oxfric::coarsegrain::read_params(path);
+  EXPECT_EQ(p.slider.N_x, 5);
+  EXPECT_NEAR(p.initial_gap, small_params().initial_gap, 1e-15);
+  RunResult r = run_ok(p, short_scene(), "params-file/run");
+  EXPECT_EQ(r.status, "completed");
+}
