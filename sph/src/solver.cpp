@@ -715,12 +715,14 @@ void Solver::step(double dt) {
     else if (!std::isfinite(c.sxx[i] + c.syy[i] + c.szz[i] + c.sxy[i] + c.sxz[i] + c.syz[i]))
       q = "stress is not finite";
     else if (!std::isfinite(c.u[i])) q = "internal energy is not finite";
-    else
+    else {
+      const bool driven = sys_.bodies[p.body[i]].driven;
+      const double rx = vx - (driven && model_.axis == 0 ? Vend : 0.0);
+      const double ry = vy - (driven && model_.axis == 1 ? Vend : 0.0);
       q = strprintf("speed relative to its drive %.4g m/s exceeds speed_guard * c_s = %.4g m/s "
                     "(the step is unstable)",
-                    std::sqrt(vx * vx + vy * vy + vz * vz -
-                              (sys_.bodies[p.body[i]].driven ? Vend * Vend : 0.0)),
-                    guard);
+                    std::sqrt(rx * rx + ry * ry + vz * vz), guard);
+    }
     fail(q, i);
   }
   t_ += dt;
