@@ -150,3 +150,20 @@ TEST(SphScene, DefaultFileReadsAndOverrides) {
     EXPECT_EQ(e.key(), "h_factor");
   }
 }
+
+TEST(SphScene, DefaultFileStatesTheCodeDefaults) {
+  // data/scenes/sph-default.yaml and the Scene defaults (documented in docs/sph.md) agree key
+  // by key, and the file names every key the scene schema has.
+  const std::string path = std::string(OXFRIC_SOURCE_DIR) + "/data/scenes/sph-default.yaml";
+  YAML::Emitter a, b;
+  a << YAML::BeginMap;
+  emit_scene(a, read_scene(path));
+  a << YAML::EndMap;
+  b << YAML::BeginMap;
+  emit_scene(b, Scene{});
+  b << YAML::EndMap;
+  EXPECT_EQ(std::string(a.c_str()), std::string(b.c_str()));
+  const YAML::Node file = YAML::LoadFile(path), keys = YAML::Load(b.c_str());
+  for (const auto& kv : keys)
+    EXPECT_TRUE(file[kv.first.as<std::string>()]) << kv.first.as<std::string>() << " missing";
+}
