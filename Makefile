@@ -39,9 +39,12 @@ asan: $(ASAN_BUILD)/CMakeCache.txt
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 
 # The whole suite on the release build, then the fast tests under ASan+UBSan.
+# OMP_WAIT_POLICY=passive: ctest runs tests side by side on 2 cores; spinning OpenMP
+# threads would then steal the cores their partners need. Leaks are not checked because
+# Open MPI (initialised by LAMMPS) leaks by design.
 test: build asan
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
-	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j $(JOBS) -L fast
+	cd $(BUILD) && OMP_WAIT_POLICY=passive ctest --output-on-failure -j $(JOBS)
+	cd $(ASAN_BUILD) && OMP_WAIT_POLICY=passive ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j $(JOBS) -L fast
 
 test-fast: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -L fast
