@@ -89,6 +89,15 @@ SlabSystem build_slabs(const Crystal& crystal, const ForceField& ff, const Probe
     return std::min(d1, d2) > r;
   };
 
+  auto add_atom = [&](const Eigen::Vector3d& r, const std::string& element, Body b) {
+    const int t = type_of(element);
+    s.position.push_back(r);
+    s.type.push_back(t + 1);
+    s.body.push_back(b);
+    s.charge.push_back(q[t]);
+    ++(b == lower ? s.lower_atoms : s.upper_atoms);
+  };
+
   for (int k = 0; k < L[2]; ++k)
     for (int j = 0; j < L[1]; ++j)
       for (int i = 0; i < L[0]; ++i)
@@ -98,12 +107,7 @@ SlabSystem build_slabs(const Crystal& crystal, const ForceField& ff, const Probe
           if (trim && (r.z() < z_keep || (trim_x && outside(r.x(), ux0, ux1, reach, s.box_x)) ||
                        (trim_y && outside(r.y(), uy0, uy1, reach, s.box_y))))
             continue;
-          const int t = type_of(cell.element[a]);
-          s.position.push_back(r);
-          s.type.push_back(t + 1);
-          s.body.push_back(lower);
-          s.charge.push_back(q[t]);
-          ++s.lower_atoms;
+          add_atom(r, cell.element[a], lower);
         }
   for (int k = 0; k < U[2]; ++k)
     for (int j = 0; j < U[1]; ++j)
@@ -112,12 +116,7 @@ SlabSystem build_slabs(const Crystal& crystal, const ForceField& ff, const Probe
           Eigen::Vector3d r = cell.position[a] +
                               Eigen::Vector3d((ox + i) * cell.lx, (oy + j) * cell.ly,
                                               s.upper_bottom_face + k * cell.lz);
-          const int t = type_of(cell.element[a]);
-          s.position.push_back(r);
-          s.type.push_back(t + 1);
-          s.body.push_back(upper);
-          s.charge.push_back(q[t]);
-          ++s.upper_atoms;
+          add_atom(r, cell.element[a], upper);
         }
   s.upper_surface_hex_cells = 2 * U[0] * U[1];
   s.box_zlo = std::min(0.0, z_keep) - 2.0;
