@@ -5,6 +5,7 @@
 // predictor-corrector (midpoint) step.
 #include <cstddef>
 #include <cstdint>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,24 @@
 namespace oxfric::sph {
 
 enum class StartMode { moving, rest, ramp };
+
+// 64-byte aligned storage (cache-line aligned per-particle records in the pair loop).
+template <typename T>
+struct CacheAligned {
+  using value_type = T;
+  CacheAligned() = default;
+  template <typename U>
+  CacheAligned(const CacheAligned<U>&) {}
+  T* allocate(std::size_t n) {
+    return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t{64}));
+  }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t{64}); }
+  template <typename U>
+  bool operator==(const CacheAligned<U>&) const { return true; }
+  template <typename U>
+  bool operator!=(const CacheAligned<U>&) const { return false; }
+};
+using AlignedVec = std::vector<double, CacheAligned<double>>;
 
 struct Model {
   GaussianKernel kernel;        // h and cut-off
@@ -128,9 +147,10 @@ class Solver {
   // per-particle derived data
   std::vector<double> Lxx_, Lyy_, Lzz_, Lxy_, Lxz_, Lyz_;  // correction L = M^-1 (lagged)
   std::vector<double> fix_, fiy_, fiz_;  // interface force per particle
-  std::vector<double> pack_;             // per-step AoS copy for the pair loop
+  AlignedVec pack_;                      // per-step AoS copy for the pair loop
   std::vector<double> ktab_;             // kernel-gradient table
-  std::vector<std::vector<double>> acc_; // per-thread accumulation buffers
+  std::vector<AlignedVec> acc_;          // per-thread accumulation buffers
+  std::vector<AlignedVec> accm_;         // per-thread buffers for the correction moment M
   State good_;
   double good_t_ = 0;
   long good_step_ = 0;
