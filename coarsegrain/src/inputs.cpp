@@ -15,6 +15,7 @@ namespace fs = std::filesystem;
 namespace oxfric::coarsegrain {
 
 using detail::QuantityRules;
+using detail::read_count;
 using detail::read_quantity;
 using detail::Units;
 
@@ -26,11 +27,7 @@ const Units kModulus{{"GPa", 1e9}, {"Pa", 1.0}};
 const Units kStiffness{{"mN/m", 1e-3}, {"N/m", 1.0}};
 const Units kAtomK{{"eV/A^2", 1.0}};
 
-int positive_int(const Reader& r, const std::string& key) {
-  long v = r.positive_integer(key);
-  if (v > 1000000000L) r.fail(key, "implausibly large (" + std::to_string(v) + ")");
-  return static_cast<int>(v);
-}
+int positive_int(const Reader& r, const std::string& key) { return read_count(r, key, 1000000000L); }
 
 BodyCounts read_body(const Reader& parent, const std::string& key) {
   Reader b = parent.map(key);

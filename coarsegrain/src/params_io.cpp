@@ -13,6 +13,7 @@ namespace oxfric::coarsegrain {
 
 using detail::emit_q;
 using detail::number_text;
+using detail::read_count;
 
 namespace {
 
@@ -67,11 +68,7 @@ double get_v(const Reader& r, const std::string& key, const std::string& unit,
   return get_q(r, key, unit, positive).value;
 }
 
-int get_count(const Reader& r, const std::string& key) {
-  long v = r.positive_integer(key);
-  if (v > 2000000000L) r.fail(key, "implausibly large (" + std::to_string(v) + ")");
-  return static_cast<int>(v);
-}
+int get_count(const Reader& r, const std::string& key) { return read_count(r, key, 2000000000L); }
 
 BodyLattice get_body(const Reader& parent, const std::string& key) {
   Reader b = parent.map(key);

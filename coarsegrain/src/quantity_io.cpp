@@ -57,6 +57,12 @@ std::vector<double> read_vector(const Reader& r, const std::string& key, const s
   return v;
 }
 
+int read_count(const Reader& r, const std::string& key, long max) {
+  long v = r.positive_integer(key);
+  if (v > max) r.fail(key, "implausibly large (" + std::to_string(v) + ")");
+  return static_cast<int>(v);
+}
+
 void check_schema(const Reader& r, const std::string& schema, long version) {
   std::string s = r.string("schema");
   if (s != schema) r.fail("schema", "expected '" + schema + "', got '" + s + "'");

@@ -33,6 +33,9 @@ Quantity read_quantity(const Reader& r, const std::string& key, const Units& uni
 std::vector<double> read_vector(const Reader& r, const std::string& key, const std::string& unit,
                                 std::size_t n);
 
+// A positive integer r[key] that also fits below max (an implausibly large count is an error).
+int read_count(const Reader& r, const std::string& key, long max);
+
 // Checks r["schema"] == schema and r["version"] == version.
 void check_schema(const Reader& r, const std::string& schema, long version);
 
