@@ -43,6 +43,12 @@ void RunInfo::add_input(const std::string& role, const std::string& path) {
   inputs.emplace_back(role, path + " (" + file_hash(path) + ")");
 }
 
+std::pair<std::string, std::string> split_recorded_input(const std::string& s) {
+  const auto open = s.rfind(" (");
+  if (open == std::string::npos || s.empty() || s.back() != ')') return {s, ""};
+  return {s.substr(0, open), s.substr(open + 2, s.size() - open - 3)};
+}
+
 void RunInfo::log_header() const {
   log_info(version_string() + " " + stage);
   if (!command_line.empty()) log_info("command: " + command_line);

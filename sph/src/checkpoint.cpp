@@ -37,9 +37,8 @@ bool result_neutral(const std::string& set_key) {
 }
 
 std::string hash_of(const std::string& path_and_hash) {  // "PATH (HASH)" -> HASH
-  const auto open = path_and_hash.rfind(" (");
-  if (open == std::string::npos || path_and_hash.back() != ')') return path_and_hash;
-  return path_and_hash.substr(open + 2, path_and_hash.size() - open - 3);
+  auto [path, hash] = split_recorded_input(path_and_hash);
+  return hash.empty() ? path : hash;
 }
 
 void sort_items(RunIdentity& id) { std::sort(id.items.begin(), id.items.end()); }

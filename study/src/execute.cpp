@@ -24,6 +24,7 @@
 #include "oxfric/common/errors.hpp"
 #include "oxfric/common/format.hpp"
 #include "oxfric/common/hash.hpp"
+#include "oxfric/common/run_info.hpp"
 #include "oxfric/common/log.hpp"
 #include "oxfric/study/collect.hpp"
 
@@ -56,13 +57,6 @@ std::vector<std::string> sph_command(const Plan& p, const Prepared& prep, const 
 }
 
 namespace {
-
-// "PATH (HASH)" -> {PATH, HASH}
-std::pair<std::string, std::string> split_input(const std::string& s) {
-  const auto open = s.rfind(" (");
-  if (open == std::string::npos || s.empty() || s.back() != ')') return {s, ""};
-  return {s.substr(0, open), s.substr(open + 2, s.size() - open - 3)};
-}
 
 std::string hash_or_empty(const std::string& path) {
   try {
@@ -99,7 +93,7 @@ bool up_to_date(const std::string& path, const std::vector<std::string>& require
   std::set<std::string> recorded;
   for (const auto& kv : inputs) {
     if (!kv.second.IsScalar()) return false;
-    const auto [file, hash] = split_input(kv.second.Scalar());
+    const auto [file, hash] = split_recorded_input(kv.second.Scalar());
     if (hash.empty() || hash_or_empty(file) != hash) return false;  // input changed or gone
     recorded.insert(hash);
   }

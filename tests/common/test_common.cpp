@@ -9,6 +9,7 @@
 #include "oxfric/common/atomic_file.hpp"
 #include "oxfric/common/errors.hpp"
 #include "oxfric/common/hash.hpp"
+#include "oxfric/common/run_info.hpp"
 #include "oxfric/common/units.hpp"
 #include "oxfric/common/yaml_reader.hpp"
 
@@ -101,6 +102,20 @@ TEST(AtomicFile, WritesWholeFileOrNothing) {
 TEST(Hash, StableAndContentSensitive) {
   EXPECT_EQ(content_hash(""), "fnv1a64:cbf29ce484222325");
   EXPECT_NE(content_hash("a"), content_hash("b"));
+}
+
+TEST(RunInfo, RecordedInputSplitsBackIntoPathAndHash) {
+  const fs::path d = temp_dir();
+  const fs::path f = d / "in (1).yaml";  // a path that itself holds " (" and ")"
+  write(f, "x: 1\n");
+  RunInfo info("test");
+  info.add_input("scene", f.string());
+  const auto [path, hash] = split_recorded_input(info.inputs.at(0).second);
+  EXPECT_EQ(path, f.string());
+  EXPECT_EQ(hash, file_hash(f.string()));
+  EXPECT_EQ(split_recorded_input("no hash here"), std::make_pair(std::string("no hash here"), std::string()));
+  EXPECT_EQ(split_recorded_input(""), std::make_pair(std::string(), std::string()));
+  fs::remove_all(d);
 }
 
 namespace {

@@ -43,6 +43,15 @@ TEST(study_Plan, ShippedPlansExpandToTheIssuesRunCounts) {
   EXPECT_EQ(texts[2], "0.03");  // not 0.030000000000000002
   EXPECT_EQ(texts.back(), "0.12");
   EXPECT_EQ(read_plan(data("studies/paper.yaml")).runs.size(), 144u);
+  const Plan rigid = read_plan(data("studies/paper-rigid.yaml"));
+  ASSERT_EQ(rigid.runs.size(), 144u);
+  bool all_rigid = true;  // every run of the rigid plan carries the override
+  for (const auto& r : rigid.runs) {
+    bool has = false;
+    for (const auto& [k, v] : r.overrides) has = has || (k == "body_model" && v == "rigid");
+    all_rigid = all_rigid && has;
+  }
+  EXPECT_TRUE(all_rigid);
   const Plan evt = read_plan(data("studies/error-vs-time.yaml"));
   EXPECT_EQ(evt.runs.size(), 8u);
   EXPECT_EQ(evt.all_systems().size(), 2u);  // A3000 and the resolution variant's A1500

@@ -20,11 +20,16 @@ struct RunInfo {
   Stopwatch clock;
 
   explicit RunInfo(std::string stage_name);
-  void add_input(const std::string& role, const std::string& path);  // hashes the file
+  void add_input(const std::string& role, const std::string& path);  // hashes the file, "path (hash)"
   void log_header() const;  // prints version, command line and inputs
   // Emits a 'run' map (version, git, command, inputs, host, started, wall_time_s).
   void emit(YAML::Emitter& out) const;
 };
+
+// An input as RunInfo records it, "PATH (HASH)", split into {PATH, HASH}; a text not in that
+// form gives {text, ""}. The one reader of the form (the SPH folder check and the study's
+// "is this output current" check both use it).
+std::pair<std::string, std::string> split_recorded_input(const std::string& recorded);
 
 // The process's command line, set once by main().
 void set_command_line(int argc, char** argv);
