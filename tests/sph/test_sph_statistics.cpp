@@ -170,7 +170,6 @@ TEST(SphStatistics, EarlyStopAtTheFirstBlockThatReachesTheTarget) {
     std::printf("  after %ld blocks: COF %.5e +- %.2e (rel %.3g)\n", rec[k].blocks,
                 rec[k].cof.mean, rec[k].cof.error, rel(k));
   // a target met first at some block k >= min_blocks = 4 but not before (among blocks >= 4)
-  s.min_blocks = 4;
   std::size_t stop = 0;
   double target = 0;
   for (std::size_t k = rec.size() - 2; k >= 3; --k) {  // latest candidate with a larger error before it
@@ -183,12 +182,30 @@ TEST(SphStatistics, EarlyStopAtTheFirstBlockThatReachesTheTarget) {
     }
   }
   ASSERT_GT(stop, 0u) << "no usable block";
-  s.target_error = target;
-  const RunResult early = run_friction(p, s, (base / "early").string());
-  EXPECT_EQ(early.status, "target_error_reached");
-  EXPECT_TRUE(early.stopped_on_target);
-  ASSERT_FALSE(early.convergence.empty());
-  EXPECT_EQ(early.convergence.back().blocks, rec[stop].blocks);
-  EXPECT_DOUBLE_EQ(early.cof.mean, rec[stop].cof.mean);
-  EXPECT_DOUBLE_EQ(early.cof.error, rec[stop].cof.error);
+  // the predicted stop for (min_blocks, target): the first record with blocks >= min_blocks and
+  // relative error <= target, else the run completes
+  auto predicted = [&](long min_blocks) -> long {
+    for (std::size_t k = 0; k < rec.size(); ++k)
+      if (rec[k].blocks >= min_blocks && rel(k) <= target) return static_cast<long>(k);
+    return -1;
+  };
+  for (long mb : {4L, rec[stop].blocks + 1}) {
+    s.min_blocks = mb;
+    s.target_error = target;
+    const long k = predicted(mb);
+    const RunResult early = run_friction(p, s, (base / ("early" + std::to_string(mb))).string());
+    std::printf("  min_blocks %ld, target %.4g: stopped after %ld blocks (%s), predicted %ld\n", mb,
+                target, early.cof.blocks, early.status.c_str(), k < 0 ? -1 : rec[k].blocks);
+    if (k < 0) {
+      EXPECT_EQ(early.status, "completed") << mb;
+      EXPECT_EQ(early.cof.blocks, full.cof.blocks) << mb;
+      continue;
+    }
+    EXPECT_EQ(early.status, "target_error_reached") << mb;
+    EXPECT_TRUE(early.stopped_on_target) << mb;
+    ASSERT_FALSE(early.convergence.empty());
+    EXPECT_EQ(early.convergence.back().blocks, rec[k].blocks) << mb;
+    EXPECT_DOUBLE_EQ(early.cof.mean, rec[k].cof.mean) << mb;
+    EXPECT_DOUBLE_EQ(early.cof.error, rec[k].cof.error) << mb;
+  }
 }
