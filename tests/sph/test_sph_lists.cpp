@@ -157,8 +157,14 @@ TEST(SphLists, ListsKeptBetweenRebuildsHoldEveryPairWithinTheCutoff) {
     Solver s(std::move(st.system), st.model);
     std::mt19937 rng(23);
     std::normal_distribution<double> N(0, 150.0);  // m/s: a rebuild every ~20 steps
+    // positions displaced by up to 0.15 h per axis: pair distances fill the lattice's gaps
+    // (on the lattice no contact pair lies between h and h (1 + contact_skin))
+    std::uniform_real_distribution<double> U(-0.15 * h, 0.15 * h);
     auto& cur = s.system().p.cur;
     for (std::size_t i = 0; i < cur.size(); ++i) {
+      cur.x[i] += U(rng);
+      cur.y[i] += U(rng);
+      cur.z[i] += U(rng);
       cur.vx[i] += N(rng);
       cur.vy[i] += N(rng);
       cur.vz[i] += N(rng);
