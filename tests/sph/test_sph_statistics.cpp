@@ -154,8 +154,9 @@ TEST(SphStatistics, EarlyStopAtTheFirstBlockThatReachesTheTarget) {
   Scene s = sphtest::quiet_scene();
   s.settle_distance = 0.2e-6;
   s.slide_distance = 12e-6;  // 9 lattice periods of A3000 (1.43 um)
+  s.velocity = 300.0;        // fewer outputs per block: 4 runs in a few seconds
   s.checkpoint_interval = 0;
-  const auto p = reference_params_small("A3000", 5, 9, 4);
+  const auto p = reference_params_small("A3000", 4, 7, 3);
   const fs::path base = fs::path(OXFRIC_BINARY_DIR) / "test-out" / "sph" / "early-stop";
   fs::remove_all(base);
   const RunResult full = run_friction(p, s, (base / "full").string());
@@ -163,7 +164,7 @@ TEST(SphStatistics, EarlyStopAtTheFirstBlockThatReachesTheTarget) {
   const auto& rec = full.convergence;
   ASSERT_GE(rec.size(), 7u);
   // the block count: the window rounded up to whole lattice periods, one period per block
-  const double period = sphtest::small_setup(s).period;
+  const double period = sphtest::small_setup(s, "A3000", 4, 7, 3).period;
   EXPECT_EQ(full.cof.blocks, static_cast<long>(std::ceil(s.slide_distance / period - 1e-9)));
   auto rel = [&](std::size_t k) { return rec[k].cof.error / std::abs(rec[k].cof.mean); };
   for (std::size_t k = 0; k < rec.size(); ++k)
@@ -183,9 +184,10 @@ TEST(SphStatistics, EarlyStopAtTheFirstBlockThatReachesTheTarget) {
   }
   ASSERT_GT(stop, 0u) << "no usable block";
   // the predicted stop for (min_blocks, target): the first record with blocks >= min_blocks and
-  // relative error <= target, else the run completes
+  // relative error <= target, else the run completes (the last block closes with the window:
+  // the run has then completed whatever its error)
   auto predicted = [&](long min_blocks) -> long {
-    for (std::size_t k = 0; k < rec.size(); ++k)
+    for (std::size_t k = 0; k + 1 < rec.size(); ++k)
       if (rec[k].blocks >= min_blocks && rel(k) <= target) return static_cast<long>(k);
     return -1;
   };
