@@ -7,10 +7,16 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <algorithm>
 #include <regex>
+#include <sstream>
 #include <system_error>
 
+#include <yaml-cpp/yaml.h>
+
 #include "oxfric/common/errors.hpp"
+#include "oxfric/common/log.hpp"
+#include "oxfric/common/run_info.hpp"
 
 namespace fs = std::filesystem;
 
@@ -60,6 +66,152 @@ std::vector<std::string> remove_orphan_temporaries(const std::string& folder) {
     if (fs::remove(e.path(), ec)) removed.push_back(name);
   }
   return removed;
+}
+
+namespace {
+
+std::string hash_of(const std::string& path_and_hash) {  // "PATH (HASH)" -> HASH
+  const auto open = path_and_hash.rfind(" (");
+  if (open == std::string::npos || path_and_hash.back() != ')') return path_and_hash;
+  return path_and_hash.substr(open + 2, path_and_hash.size() - open - 3);
+}
+
+void sort_items(RunIdentity& id) { std::sort(id.items.begin(), id.items.end()); }
+
+}  // namespace
+
+RunIdentity RunIdentity::from_info(const RunInfo* info, const std::set<std::string>& neutral) {
+  RunIdentity id;
+  if (!info) return id;
+  for (const auto& [role, what] : info->inputs) id.items.emplace_back("input " + role, hash_of(what));
+  for (const auto& [k, v] : info->extra)
+    if (k.rfind("set ", 0) == 0 && !neutral.count(k)) id.items.emplace_back(k, v);
+  sort_items(id);
+  return id;
+}
+
+bool RunIdentity::from_summary_file(const std::string& path, RunIdentity& id, std::string& status,
+                                    const std::set<std::string>& neutral,
+                                    const std::string& default_status) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+  if (!root.IsMap()) return false;
+  status = root["status"] && root["status"].IsScalar() ? root["status"].Scalar() : default_status;
+  const YAML::Node run = root["run"];
+  if (!run || !run.IsMap() || !run["inputs"] || !run["inputs"].IsMap()) return false;
+  id.items.clear();
+  for (const auto& kv : run["inputs"])
+    if (kv.second.IsScalar()) id.items.emplace_back("input " + kv.first.Scalar(), hash_of(kv.second.Scalar()));
+  for (const auto& kv : run) {
+    const std::string k = kv.first.Scalar();
+    if (k.rfind("set ", 0) == 0 && kv.second.IsScalar() && !neutral.count(k))
+      id.items.emplace_back(k, kv.second.Scalar());
+  }
+  sort_items(id);
+  return true;
+}
+
+std::string RunIdentity::text() const {
+  std::string s;
+  for (const auto& [k, v] : items) s += k + "\t" + v + "\n";
+  return s;
+}
+
+RunIdentity RunIdentity::parse(const std::string& text) {
+  RunIdentity id;
+  std::istringstream is(text);
+  std::string line;
+  while (std::getline(is, line)) {
+    const auto tab = line.find('\t');
+    if (tab != std::string::npos) id.items.emplace_back(line.substr(0, tab), line.substr(tab + 1));
+  }
+  sort_items(id);
+  return id;
+}
+
+std::vector<std::string> RunIdentity::differences(const RunIdentity& then) const {
+  std::vector<std::string> d;
+  auto find = [](const RunIdentity& r, const std::string& k) -> const std::string* {
+    for (const auto& [kk, v] : r.items)
+      if (kk == k) return &v;
+    return nullptr;
+  };
+  for (const auto& [k, v] : items) {
+    const std::string* t = find(then, k);
+    if (!t)
+      d.push_back(k + ": " + v + " now, absent then");
+    else if (*t != v)
+      d.push_back(k + (k.rfind("input ", 0) == 0 ? " (content hash)" : "") + ": " + *t + " then, " + v + " now");
+  }
+  for (const auto& [k, v] : then.items)
+    if (!find(*this, k)) d.push_back(k + ": " + v + " then, absent now");
+  return d;
+}
+
+FolderVerdict prepare_run_folder(const std::string& out, const RunIdentity& id,
+                                 const FolderOptions& opt, const FolderRules& rules) {
+  std::error_code ec;
+  for (const auto& name : remove_orphan_temporaries(out))
+    log_info("removed " + (fs::path(out) / name).string() + " (temporary file of a dead run)");
+  const auto path = [&](const std::string& f) { return (fs::path(out) / f).string(); };
+  std::vector<std::string> present;
+  for (const auto& f : rules.outputs)
+    if (fs::exists(path(f), ec)) present.push_back(f);
+  const auto list = [&] {
+    std::string s;
+    for (const auto& f : present) s += (s.empty() ? "" : ", ") + f;
+    return s;
+  };
+  const auto clean = [&] {
+    // the status file first: a run killed from here on never leaves an old status beside new files
+    fs::remove(path(rules.status_file), ec);
+    for (const auto& f : rules.outputs) fs::remove(path(f), ec);
+  };
+  const auto differ = [](const std::vector<std::string>& d) {
+    std::string s;
+    for (const auto& x : d) s += "\n  " + x;
+    return s;
+  };
+  RunIdentity then;
+  std::string status;
+  const bool has_status = fs::exists(path(rules.status_file), ec);
+  if (has_status &&
+      RunIdentity::from_summary_file(path(rules.status_file), then, status, rules.neutral, rules.default_status) &&
+      rules.completed_statuses.count(status) && !opt.overwrite) {
+    const auto d = id.differences(then);
+    if (d.empty()) return FolderVerdict::already_complete;
+    throw InputError(out, "", "holds a completed run of other inputs:" + differ(d) +
+                                  "\nuse another --out, or --overwrite to replace it");
+  }
+  if (opt.overwrite) {
+    if (!present.empty()) log_info("--overwrite: removing " + list() + " in " + out);
+    clean();
+    return FolderVerdict::fresh;
+  }
+  const bool has_state = fs::exists(path(rules.state_file), ec);
+  if (opt.resume && has_state) {
+    const auto d = id.differences(rules.state_identity(path(rules.state_file)));
+    if (!d.empty())
+      throw InputError(path(rules.state_file), "", "belongs to a run of other inputs:" + differ(d) +
+                                                      "\nresume with the same inputs, or --overwrite to start over");
+    for (const auto& f : rules.drop_on_resume) fs::remove(path(f), ec);
+    return FolderVerdict::resume;
+  }
+  if (opt.resume) {
+    if (!present.empty())
+      log_info("--resume: no " + rules.state_file + " in " + out + "; starting afresh (removing " + list() + ")");
+    clean();
+    return FolderVerdict::fresh;
+  }
+  if (!present.empty())
+    throw InputError(out, "", "holds an unfinished run (" + list() + (status.empty() ? "" : "; status: " + status) +
+                                  "); use --resume to continue it" + (has_state ? " from its " + rules.state_file : "") +
+                                  ", --overwrite to start over, or another --out");
+  return FolderVerdict::fresh;
 }
 
 }  // namespace oxfric

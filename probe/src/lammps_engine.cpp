@@ -10,6 +10,7 @@
 #include "oxfric/common/errors.hpp"
 #include "oxfric/common/format.hpp"
 #include "oxfric/common/log.hpp"
+#include "oxfric/common/signals.hpp"
 
 namespace oxfric::probe {
 
@@ -33,6 +34,22 @@ int mpi_size() {
   int n = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &n);
   return n;
+}
+
+int stop_signal_all_ranks() {
+  int s = stop_signal();
+  if (mpi_size() > 1) MPI_Allreduce(MPI_IN_PLACE, &s, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  return s;
+}
+
+std::string broadcast_string(const std::string& s) {
+  if (mpi_size() == 1) return s;
+  long n = static_cast<long>(s.size());
+  MPI_Bcast(&n, 1, MPI_LONG, 0, MPI_COMM_WORLD);
+  std::string r = s;
+  r.resize(static_cast<std::size_t>(n));
+  MPI_Bcast(r.data(), static_cast<int>(n), MPI_CHAR, 0, MPI_COMM_WORLD);
+  return r;
 }
 
 namespace {
@@ -151,11 +168,14 @@ LammpsEnergy::LammpsEnergy(const SlabSystem& s, const ForceField& ff, const Inte
     throw RunError("excluding intra-slab pairs gives wrong energies with PPPM; "
                    "use a cut-off Coulomb method or exclude_intra = false");
   ensure_mpi();
-  std::vector<std::string> args = {"oxfric", "-screen", "none", "-log", opt.log_path, "-nocite"};
+  const bool append = opt.log_append && opt.log_path != "none";
+  std::vector<std::string> args = {"oxfric", "-screen", "none", "-log", append ? "none" : opt.log_path, "-nocite"};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   lmp_ = lammps_open(static_cast<int>(argv.size()), argv.data(), MPI_COMM_WORLD, nullptr);
   if (!lmp_) throw RunError("could not create a LAMMPS instance");
+  if (append) command("log " + opt.log_path + " append");
+  skin_ = opt.neighbor_skin;
 
   const int ntypes = static_cast<int>(s.species.size());
   command("units metal");
@@ -224,7 +244,10 @@ LammpsEnergy::LammpsEnergy(const SlabSystem& s, const ForceField& ff, const Inte
     command("kspace_modify slab " + num(in.slab_factor));
   }
   command("neighbor " + num(opt.neighbor_skin) + " bin");
-  command("neigh_modify every 1 delay 0 check yes");
+  // Rebuilds by our rule only (move_to): none during a run unless asked for ('once no').
+  command("neigh_modify every 1 delay 0 check no once yes");
+  // No spatial sort: the atoms stay in the order they were created, whatever came before.
+  command("atom_modify sort 0 0.0");
   if (opt.exclude_intra) {
     command("neigh_modify exclude group lower lower");
     command("neigh_modify exclude group upper upper");
@@ -236,6 +259,9 @@ LammpsEnergy::LammpsEnergy(const SlabSystem& s, const ForceField& ff, const Inte
   if (has_group_group_)
     command(std::string("compute inter lower group/group upper pair yes kspace ") +
             (in.coulomb == CoulombMethod::pppm ? "yes" : "no"));
+  // The upper object at its stored position + (ox_dx, ox_dy, ox_dz), exactly.
+  for (const char* v : {"ox_dx", "ox_dy", "ox_dz"}) command(std::string("variable ") + v + " equal 0");
+  command("fix move_upper upper move variable v_ox_dx v_ox_dy v_ox_dz NULL NULL NULL");
   command("thermo_style custom step pe");
   command("thermo 100000000");
   command("timestep 1.0");
@@ -272,32 +298,63 @@ double LammpsEnergy::group_group_energy() {
   return *static_cast<double*>(p);
 }
 
-void LammpsEnergy::move_by(const Eigen::Vector3d& delta) {
-  // fix move displaces the upper atoms by v*dt per step (dt = 1 ps, v in Å/ps).
-  // The same fix is reused while the step repeats (a scan); a new one costs a setup.
-  const bool same = (delta - fix_step_).norm() < 1e-12;
-  if (!same) {
-    if (fix_count_ > 0) command("unfix move_upper");
-    command("fix move_upper upper move linear " + num(delta.x()) + " " + num(delta.y()) + " " +
-            num(delta.z()));
-    ++fix_count_;
-    fix_step_ = delta;
-    command("run 1 post no");
-  } else {
-    command("run 1 pre no post no");
-  }
-  current_ += delta;
+namespace {
+std::string exact(double v) {  // round-trips: LAMMPS reads the same double back
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+}  // namespace
+
+void LammpsEnergy::place(const Eigen::Vector3d& d, bool rebuild) {
+  command("variable ox_dx equal " + exact(d.x()));
+  command("variable ox_dy equal " + exact(d.y()));
+  command("variable ox_dz equal " + exact(d.z()));
+  if (rebuild) command("neigh_modify once no");
+  command("run 1 pre no post no");
+  if (rebuild) command("neigh_modify once yes");
+  if (rebuild) lammps_built_at_ = d;
+  lammps_at_ = d;
 }
 
-double LammpsEnergy::energy_at(const Eigen::Vector3d& d) {
-  const Eigen::Vector3d delta = d - current_;
-  if (delta.norm() > 0) move_by(delta);
-  ++evaluations_;
+double LammpsEnergy::read_energy() {
   if (!use_pe_) return group_group_energy();
   // With intra-slab pairs excluded, pe = interaction energy + pe_offset_.
   void* p = lammps_extract_compute(lmp_, "thermo_pe", LMP_STYLE_GLOBAL, LMP_TYPE_SCALAR);
   if (!p) throw RunError("LAMMPS returned no potential energy");
   return *static_cast<double*>(p) - pe_offset_;
+}
+
+void LammpsEnergy::advance(const Eigen::Vector3d& d) {
+  if (d == current_) return;
+  if ((d - built_at_).norm() > kRebuildSkinFraction * skin_) built_at_ = d;
+  current_ = d;
+}
+
+void LammpsEnergy::skip_to(const Eigen::Vector3d& d) {
+  ++evaluations_;
+  advance(d);
+}
+
+double LammpsEnergy::energy_at(const Eigen::Vector3d& d) {
+  ++evaluations_;
+  ++computed_;
+  advance(d);
+  if (lammps_built_at_ != built_at_) {
+    if (built_at_ != current_) {
+      // after skip_to: the straight scan's lists were built at built_at_ (and so were its
+      // ghosts and, on the first energy after the build, the occasional list of group/group)
+      place(built_at_, true);
+      read_energy();
+      ++syncs_;
+      place(current_, false);
+    } else {
+      place(current_, true);
+    }
+  } else if (lammps_at_ != current_) {
+    place(current_, false);
+  }  // else the same point again: the energy of the last step
+  return read_energy();
 }
 
 }  // namespace oxfric::probe

@@ -284,6 +284,8 @@ std::string probe_yaml_text(const ProbeResult& r, const OutputFiles& files, cons
   o << YAML::BeginMap;
   o << YAML::Key << "schema" << YAML::Value << "oxfric/probe";
   o << YAML::Key << "version" << YAML::Value << 1;
+  // probe.yaml is written only by a completed probe (an interrupted one writes interrupted.yaml)
+  o << YAML::Key << "status" << YAML::Value << "completed";
   o << YAML::Key << "material" << YAML::Value << YAML::Flow << YAML::BeginMap
     << YAML::Key << "name" << YAML::Value << r.crystal.name
     << YAML::Key << "formula" << YAML::Value << formula
@@ -506,7 +508,8 @@ std::string probe_yaml_text(const ProbeResult& r, const OutputFiles& files, cons
   o << YAML::Key << "timing" << YAML::Value << YAML::Flow << YAML::BeginMap
     << YAML::Key << "setup_s" << YAML::Value << r.setup_time_s
     << YAML::Key << "scans_s" << YAML::Value << r.scan_time_s
-    << YAML::Key << "per_point_ms" << YAML::Value << 1e3 * r.scan_time_s / std::max<long>(1, r.evaluations)
+    << YAML::Key << "per_point_ms" << YAML::Value << 1e3 * r.scan_time_s / std::max<long>(1, r.computed_points)
+    << YAML::Key << "persist_s" << YAML::Value << r.persist_time_s
     << YAML::Key << "wall_s" << YAML::Value << r.wall_time_s << YAML::EndMap;
   o << YAML::Key << "files" << YAML::Value << YAML::BeginMap;
   o << YAML::Key << "curves_csv" << YAML::Value << fs::path(files.curves_csv).filename().string();

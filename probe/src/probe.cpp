@@ -9,6 +9,7 @@
 #include "oxfric/common/log.hpp"
 #include "oxfric/common/units.hpp"
 #include "oxfric/probe/lammps_engine.hpp"
+#include "oxfric/probe/scan_state.hpp"
 
 namespace oxfric::probe {
 
@@ -107,7 +108,7 @@ struct Progress {
   }
 };
 
-LateralResult lateral_scan(LammpsEnergy& engine, const ProbeScene& scene, int axis, double dz,
+LateralResult lateral_scan(ScanPoints& points, const ProbeScene& scene, int axis, double dz,
                            const Contacts& contacts, CollapseReport& collapse) {
   LateralResult r;
   r.curve.name = axis == 0 ? "x" : "y";
@@ -118,7 +119,7 @@ LateralResult lateral_scan(LammpsEnergy& engine, const ProbeScene& scene, int ax
     Eigen::Vector3d d(0, 0, dz);
     d[axis] = s;
     r.curve.displacement.push_back(s);
-    r.curve.energy.push_back(engine.energy_at(d));
+    r.curve.energy.push_back(points.energy_at(r.curve.name.c_str(), d));
     int which = -1;
     double dist = 0;
     if (!contacts.c.empty() && contacts.min_ratio(d, &which, &dist) < 1.0) {
@@ -143,7 +144,7 @@ LateralResult lateral_scan(LammpsEnergy& engine, const ProbeScene& scene, int ax
 }  // namespace
 
 ProbeResult run_probe(const ProbeScene& scene, const std::string& forcefield_path,
-                      const std::string& lammps_log) {
+                      const std::string& lammps_log, ScanState* state) {
   Stopwatch total;
   ProbeResult res;
   res.scene = scene;
@@ -182,9 +183,11 @@ ProbeResult run_probe(const ProbeScene& scene, const std::string& forcefield_pat
     std::filesystem::create_directories(std::filesystem::path(lammps_log).parent_path());
   EngineOptions eo;
   eo.log_path = lammps_log;
+  eo.log_append = state && !state->file.points.empty();  // a resumed probe: one log for both parts
   eo.neighbor_skin = scene.neighbor_skin;
   eo.exclude_intra = in.is_cutoff();
   LammpsEnergy engine(res.system, res.forcefield, in, eo);
+  ScanPoints points(engine, state);  // state on disk: replays a resumed run's points, persists new ones
   res.lammps_version = engine.version();
   res.mpi_ranks = mpi_size();
   res.setup_time_s = total.seconds();
@@ -203,7 +206,7 @@ ProbeResult run_probe(const ProbeScene& scene, const std::string& forcefield_pat
     const double g = scene.z_scan.start + i * scene.z_scan.step;
     const Eigen::Vector3d d(0, 0, g - scene.z_scan.start);
     res.z_curve.displacement.push_back(g);
-    res.z_curve.energy.push_back(engine.energy_at(d));
+    res.z_curve.energy.push_back(points.energy_at("z", d));
     pz.tick(i + 1);
     if (!contacts.c.empty() && clean_from == i && contacts.min_ratio(d, nullptr, nullptr) < 1.0) {
       clean_from = i + 1;
@@ -268,8 +271,8 @@ ProbeResult run_probe(const ProbeScene& scene, const std::string& forcefield_pat
 
   const double dz = res.z_min - scene.z_scan.start;
   res.nearest_distance_at_min = res.system.nearest_pair_distance(Eigen::Vector3d(0, 0, dz));
-  res.x = lateral_scan(engine, scene, 0, dz, contacts, res.collapse);
-  res.y = lateral_scan(engine, scene, 1, dz, contacts, res.collapse);
+  res.x = lateral_scan(points, scene, 0, dz, contacts, res.collapse);
+  res.y = lateral_scan(points, scene, 1, dz, contacts, res.collapse);
   log_info(strprintf("k_x = %.6g +- %.2g eV/A^2 (R^2 %.6f), k_y = %.6g +- %.2g eV/A^2 (R^2 %.6f)",
                      res.x.fit.k(), res.x.fit.k_error(), res.x.fit.r2, res.y.fit.k(),
                      res.y.fit.k_error(), res.y.fit.r2));
@@ -285,7 +288,7 @@ ProbeResult run_probe(const ProbeScene& scene, const std::string& forcefield_pat
         const Eigen::Vector3d d(ix * h, iy * h, dz);
         q.x.push_back(d.x());
         q.y.push_back(d.y());
-        q.energy.push_back(engine.energy_at(d));
+        q.energy.push_back(points.energy_at("2d", d));
         if (!contacts.c.empty() && contacts.min_ratio(d, nullptr, nullptr) < 1.0) {
           ++q.collapsed_points;
           if (d.x() * d.x() + d.y() * d.y() <= std::pow(scene.scan_2d.fit_radius, 2) * (1 + 1e-9))
@@ -312,7 +315,10 @@ ProbeResult run_probe(const ProbeScene& scene, const std::string& forcefield_pat
     res.collapse.worst_distance_A = dist;
     res.collapse.worst_barrier_A = res.collapse.pairs[which].r_barrier_A;
   }
-  res.evaluations = engine.evaluations();
+  points.flush();  // state on disk: every point, at full precision (scan_points.csv)
+  res.evaluations = engine.evaluations();  // with the replayed points: the straight scan's count
+  res.computed_points = engine.computed();
+  res.sync_evaluations = engine.sync_evaluations();
   res.scan_time_s = scans.seconds();
   res.wall_time_s = total.seconds();
   return res;

@@ -1,15 +1,8 @@
 // RUN/checkpoint.h5, the identity of a run's inputs and the rules for an output folder.
 #include "oxfric/sph/checkpoint.hpp"
 
-#include <signal.h>
-#include <unistd.h>
-#include <yaml-cpp/yaml.h>
-
-#include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <set>
-#include <sstream>
 #include <system_error>
 
 #include "oxfric/common/atomic_file.hpp"
@@ -18,6 +11,7 @@
 #include "oxfric/common/log.hpp"
 #include "oxfric/common/run_folder.hpp"
 #include "oxfric/common/run_info.hpp"
+#include "oxfric/common/signals.hpp"
 #include "oxfric/sph/h5io.hpp"
 #include "oxfric/sph/solver.hpp"
 
@@ -30,91 +24,15 @@ namespace {
 constexpr long kCheckpointVersion = 1;
 
 // --set keys that change no result: a resume may add or change them.
-bool result_neutral(const std::string& set_key) {
+const std::set<std::string>& result_neutral() {
   static const std::set<std::string> keys = {"set progress", "set checkpoint_interval",
                                              "set checkpoint_outputs"};
-  return keys.count(set_key) > 0;
+  return keys;
 }
-
-std::string hash_of(const std::string& path_and_hash) {  // "PATH (HASH)" -> HASH
-  const auto open = path_and_hash.rfind(" (");
-  if (open == std::string::npos || path_and_hash.back() != ')') return path_and_hash;
-  return path_and_hash.substr(open + 2, path_and_hash.size() - open - 3);
-}
-
-void sort_items(RunIdentity& id) { std::sort(id.items.begin(), id.items.end()); }
 
 }  // namespace
 
-RunIdentity RunIdentity::from_info(const RunInfo* info) {
-  RunIdentity id;
-  if (!info) return id;
-  for (const auto& [role, what] : info->inputs) id.items.emplace_back("input " + role, hash_of(what));
-  for (const auto& [k, v] : info->extra)
-    if (k.rfind("set ", 0) == 0 && !result_neutral(k)) id.items.emplace_back(k, v);
-  sort_items(id);
-  return id;
-}
-
-bool RunIdentity::from_summary_file(const std::string& path, RunIdentity& id, std::string& status) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception&) {
-    return false;
-  }
-  if (!root.IsMap()) return false;
-  status = root["status"] && root["status"].IsScalar() ? root["status"].Scalar() : "";
-  const YAML::Node run = root["run"];
-  if (!run || !run.IsMap() || !run["inputs"] || !run["inputs"].IsMap()) return false;
-  id.items.clear();
-  for (const auto& kv : run["inputs"])
-    if (kv.second.IsScalar()) id.items.emplace_back("input " + kv.first.Scalar(), hash_of(kv.second.Scalar()));
-  for (const auto& kv : run) {
-    const std::string k = kv.first.Scalar();
-    if (k.rfind("set ", 0) == 0 && kv.second.IsScalar() && !result_neutral(k))
-      id.items.emplace_back(k, kv.second.Scalar());
-  }
-  sort_items(id);
-  return true;
-}
-
-std::string RunIdentity::text() const {
-  std::string s;
-  for (const auto& [k, v] : items) s += k + "\t" + v + "\n";
-  return s;
-}
-
-RunIdentity RunIdentity::parse(const std::string& text) {
-  RunIdentity id;
-  std::istringstream is(text);
-  std::string line;
-  while (std::getline(is, line)) {
-    const auto tab = line.find('\t');
-    if (tab != std::string::npos) id.items.emplace_back(line.substr(0, tab), line.substr(tab + 1));
-  }
-  sort_items(id);
-  return id;
-}
-
-std::vector<std::string> RunIdentity::differences(const RunIdentity& then) const {
-  std::vector<std::string> d;
-  auto find = [](const RunIdentity& r, const std::string& k) -> const std::string* {
-    for (const auto& [kk, v] : r.items)
-      if (kk == k) return &v;
-    return nullptr;
-  };
-  for (const auto& [k, v] : items) {
-    const std::string* t = find(then, k);
-    if (!t)
-      d.push_back(k + ": " + v + " now, absent then");
-    else if (*t != v)
-      d.push_back(k + (k.rfind("input ", 0) == 0 ? " (content hash)" : "") + ": " + *t + " then, " + v + " now");
-  }
-  for (const auto& [k, v] : then.items)
-    if (!find(*this, k)) d.push_back(k + ": " + v + " then, absent now");
-  return d;
-}
+RunIdentity run_identity(const RunInfo* info) { return RunIdentity::from_info(info, result_neutral()); }
 
 const std::vector<std::string>& run_output_files() {
   static const std::vector<std::string> f = {"summary.yaml",      "series.csv",
@@ -125,63 +43,22 @@ const std::vector<std::string>& run_output_files() {
 }
 
 FolderVerdict prepare_folder(const std::string& out, const RunIdentity& id, const StateOptions& opt) {
-  std::error_code ec;
-  for (const auto& name : remove_orphan_temporaries(out))
-    log_info("removed " + (fs::path(out) / name).string() + " (temporary file of a dead run)");
-  const auto path = [&](const std::string& f) { return (fs::path(out) / f).string(); };
-  std::vector<std::string> present;
-  for (const auto& f : run_output_files())
-    if (fs::exists(path(f), ec)) present.push_back(f);
-  const auto list = [&] {
-    std::string s;
-    for (const auto& f : present) s += (s.empty() ? "" : ", ") + f;
-    return s;
+  FolderRules r;
+  r.outputs = run_output_files();
+  r.status_file = "summary.yaml";
+  r.completed_statuses = {"completed", "target_error_reached"};
+  r.state_file = "checkpoint.h5";
+  r.state_identity = [](const std::string& path) {
+    H5File f(path, H5File::Mode::read);
+    return read_checkpoint_identity(f);
   };
-  const auto clean = [&] {
-    // summary.yaml first: a run killed from here on never leaves an old status beside new files
-    for (const auto& f : run_output_files()) fs::remove(path(f), ec);
-  };
-  const auto differ = [](const std::vector<std::string>& d) {
-    std::string s;
-    for (const auto& x : d) s += "\n  " + x;
-    return s;
-  };
-  RunIdentity then;
-  std::string status;
-  const bool has_summary = fs::exists(path("summary.yaml"), ec);
-  if (has_summary && RunIdentity::from_summary_file(path("summary.yaml"), then, status) &&
-      (status == "completed" || status == "target_error_reached") && !opt.overwrite) {
-    const auto d = id.differences(then);
-    if (d.empty()) return FolderVerdict::already_complete;
-    throw InputError(out, "", "holds a completed run of other inputs:" + differ(d) +
-                                  "\nuse another --out, or --overwrite to replace it");
-  }
-  if (opt.overwrite) {
-    if (!present.empty()) log_info("--overwrite: removing " + list() + " in " + out);
-    clean();
-    return FolderVerdict::fresh;
-  }
-  const bool has_ck = fs::exists(path("checkpoint.h5"), ec);
-  if (opt.resume && has_ck) {
-    H5File f(path("checkpoint.h5"), H5File::Mode::read);
-    const auto d = id.differences(read_checkpoint_identity(f));
-    if (!d.empty())
-      throw InputError(path("checkpoint.h5"), "", "belongs to a run of other inputs:" + differ(d) +
-                                                     "\nresume with the same inputs, or --overwrite to start over");
-    fs::remove(path("summary.yaml"), ec);  // an interrupted run's summary: the run goes on
-    fs::remove(path("last_good_state.csv"), ec);
-    return FolderVerdict::resume;
-  }
-  if (opt.resume) {
-    if (!present.empty()) log_info("--resume: no checkpoint in " + out + "; starting afresh (removing " + list() + ")");
-    clean();
-    return FolderVerdict::fresh;
-  }
-  if (!present.empty())
-    throw InputError(out, "", "holds an unfinished run (" + list() + (status.empty() ? "" : "; status: " + status) +
-                                  "); use --resume to continue it" + (has_ck ? " from its checkpoint" : "") +
-                                  ", --overwrite to start over, or another --out");
-  return FolderVerdict::fresh;
+  // an interrupted run's summary and a failed part's state: the run goes on
+  r.drop_on_resume = {"summary.yaml", "last_good_state.csv"};
+  r.neutral = result_neutral();
+  FolderOptions fo;
+  fo.resume = opt.resume;
+  fo.overwrite = opt.overwrite;
+  return prepare_run_folder(out, id, fo, r);
 }
 
 void save_averager(H5File& f, const std::string& g, const BlockAverager& a) {
@@ -308,24 +185,8 @@ LoopPosition read_checkpoint_position(const H5File& f) {
 }
 
 void test_hooks_after_step(long step) {
-  static const long kill_at = [] {
-    const char* e = std::getenv("OXFRIC_TEST_KILL_AT_STEP");
-    return e ? std::atol(e) : -1L;
-  }();
-  static long signal_at = -1;
-  static int signal_no = 0;
-  static const bool init = [] {
-    if (const char* e = std::getenv("OXFRIC_TEST_SIGNAL_AT_STEP")) {
-      const std::string s = e;
-      const auto colon = s.find(':');
-      signal_at = std::atol(s.substr(0, colon).c_str());
-      signal_no = colon == std::string::npos ? SIGTERM : std::atoi(s.substr(colon + 1).c_str());
-    }
-    return true;
-  }();
-  (void)init;
-  if (step == kill_at) ::kill(::getpid(), SIGKILL);
-  if (step == signal_at) ::kill(::getpid(), signal_no);
+  static const TestSignalHook hook("OXFRIC_TEST_KILL_AT_STEP", "OXFRIC_TEST_SIGNAL_AT_STEP");
+  hook.at(step);
 }
 
 }  // namespace oxfric::sph

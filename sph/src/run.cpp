@@ -199,7 +199,7 @@ RunResult run_friction(const coarsegrain::Params& P, const Scene& sc, const std:
                        RunInfo* info, const std::string& params_file, const StateOptions& so) {
   Stopwatch wall;
   // --- state on disk (checkpoint.hpp): the folder's lock and what it holds ---
-  const RunIdentity identity = RunIdentity::from_info(info);
+  const RunIdentity identity = run_identity(info);
   std::unique_ptr<FolderLock> lock;
   std::unique_ptr<H5File> ck;  // the checkpoint to resume from
   const std::string ck_path = (fs::path(out_dir) / "checkpoint.h5").string();
@@ -219,6 +219,8 @@ RunResult run_friction(const coarsegrain::Params& P, const Scene& sc, const std:
   // --- end state on disk ---
   RunSetup st = make_setup(P, sc, params_file);
   log_setup(P, sc, st);
+  if (so.resume && st.model.rigid)  // state on disk: rigid runs keep no checkpoint (docs/sph.md)
+    log_info("body_model: rigid keeps no checkpoint: --resume restarts the run (same outputs as a straight run)");
   Solver solver(std::move(st.system), st.model);
   RunResult res;
   if (ck) {  // state on disk: the solver as it was at the checkpoint
@@ -269,7 +271,8 @@ RunResult run_friction(const coarsegrain::Params& P, const Scene& sc, const std:
   Stopwatch since_checkpoint, clock;
   auto checkpoint = [&](long done) {
     // rigid runs take seconds: no checkpoint (a signal still writes the series and an
-    // interrupted summary; --resume then starts afresh)
+    // interrupted summary; --resume then restarts the run, which gives the straight run's
+    // outputs: tests/sph/test_state_on_disk.py rigid)
     if (solver.model().rigid) return;
     Stopwatch w;
     LoopPosition pos;
@@ -365,9 +368,14 @@ RunResult run_friction(const coarsegrain::Params& P, const Scene& sc, const std:
   write_summary((fs::path(out_dir) / "summary.yaml").string(), P, sc, st, solver, pl, res, info);
   // --- state on disk: an interrupted run ends here; a finished one needs no checkpoint ---
   if (stopped_by) {
-    log_warn(strprintf("interrupted by signal %d at output %ld (t = %.6g s): checkpoint %s, series "
-                       "so far and summary.yaml (status: interrupted) written; continue with --resume",
-                       stopped_by, res.outputs, solver.time(), ck_path.c_str()));
+    if (solver.model().rigid)
+      log_warn(strprintf("interrupted by signal %d at output %ld (t = %.6g s): series so far and "
+                         "summary.yaml (status: interrupted) written; body_model: rigid keeps no "
+                         "checkpoint, so --resume restarts the run", stopped_by, res.outputs, solver.time()));
+    else
+      log_warn(strprintf("interrupted by signal %d at output %ld (t = %.6g s): checkpoint %s, series "
+                         "so far and summary.yaml (status: interrupted) written; continue with --resume",
+                         stopped_by, res.outputs, solver.time(), ck_path.c_str()));
     throw Interrupted(stopped_by, strprintf("interrupted by signal %d; state in %s", stopped_by, out_dir.c_str()));
   }
   {

@@ -14,7 +14,7 @@ oxfric_add_gtest(test_sph_energy SOURCES test_sph_energy.cpp LIBS oxfric_sph LAB
 # State on disk (docs/sph.md): through the oxfric binary on a tiny system, a few seconds each.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
-  foreach(part resume signal folder)
+  foreach(part resume signal folder rigid)
     add_test(NAME sph_state_on_disk_${part}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_state_on_disk.py
                      $<TARGET_FILE:oxfric> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/state_on_disk_${part} ${part})

@@ -13,12 +13,16 @@
              temporaries removed; resume with other inputs refused naming them; a failed
              write names the file and the reason
 
+  rigid      body_model: rigid keeps no checkpoint: kill -9 (nothing left) and SIGTERM (exit
+             143, status: interrupted, no checkpoint.h5, a plain rerun refused) + --resume
+             restart the run and give the straight run's series.csv bitwise and its summary.yaml
+
   snapshots  snapshots.xdmf read by the XDMF library (tests/sph/xdmf_probe.cpp, Debian
              libxdmf-dev): a temporal collection with the right times, particle count and
              fields; the pressure of the initial state is the background pressure; body ids
              count the substrate; the density of the last snapshot equals final_state.csv's
 
-    test_state_on_disk.py OXFRIC SOURCE_DIR WORK_DIR [resume|signal|folder|snapshots XDMF_PROBE]
+    test_state_on_disk.py OXFRIC SOURCE_DIR WORK_DIR [resume|signal|folder|rigid|snapshots XDMF_PROBE]
 """
 import os
 import random
@@ -217,6 +221,31 @@ def test_folder():
     print(f"ok --out under a file: {p.stderr.strip()}")
 
 
+def test_rigid():
+    sets = SETS + ["body_model=rigid"]
+    straight = f"{WORK}/rigid_straight"
+    sph(straight, 1, sets=sets, check=0)
+    n = steps_of(straight)
+    at = n // 2
+    for how, env, code in (("kill -9", {"OXFRIC_TEST_KILL_AT_STEP": str(at)}, -signal.SIGKILL),
+                           ("SIGTERM", {"OXFRIC_TEST_SIGNAL_AT_STEP": f"{at}:{int(signal.SIGTERM)}"}, 143)):
+        d = f"{WORK}/rigid_{abs(code)}"
+        p = sph(d, 1, sets=sets, env=env)
+        if p.returncode != code:
+            sys.exit(f"FAIL rigid {how}: exit {p.returncode}, expected {code}\n{p.stderr}")
+        if os.path.exists(f"{d}/checkpoint.h5"):
+            sys.exit(f"FAIL rigid {how}: a rigid run wrote a checkpoint")
+        if code == 143 and status(d) != "interrupted":
+            sys.exit(f"FAIL rigid {how}: status {status(d)}, expected interrupted")
+        left = sorted(f for f in os.listdir(d) if not f.startswith("."))
+        if code == 143 and sph(d, 1, sets=sets).returncode != 2:  # unfinished: refused without --resume
+            sys.exit(f"FAIL rigid {how}: an unfinished rigid run ({left}) was not refused")
+        if code != 143 and left:  # killed before any write: nothing left to mix with
+            sys.exit(f"FAIL rigid {how}: the folder holds {left}")
+        sph(d, 1, sets=sets, extra=["--resume"], check=0)
+        same_results(straight, d, f"rigid, {how} at step {at} of {n} + --resume (a restart)")
+
+
 def test_snapshots(probe):
     d = f"{WORK}/snapshots"
     sets = ["settle_distance=0.5e-6", "slide_distance=1e-6", "progress=false",
@@ -276,5 +305,7 @@ if __name__ == "__main__":
         test_signal()
     if WHAT in ("all", "folder"):
         test_folder()
+    if WHAT in ("all", "rigid"):
+        test_rigid()
     if WHAT == "snapshots":
         test_snapshots(sys.argv[5])

@@ -16,6 +16,20 @@ int stop_signal();
 // For tests and the run's own hooks: as if the signal had been received.
 void request_stop(int signal_number);
 
+// Testing aids: with the environment variable KILL_VAR=N, at(N) sends SIGKILL to this
+// process; with SIGNAL_VAR=N:SIG (SIG defaults to SIGTERM), at(N) sends signal SIG (through the
+// real handler). A run calls at() after each unit of work (an integration step, a scan point),
+// so a test places a kill or a signal exactly, without timing.
+class TestSignalHook {
+ public:
+  TestSignalHook(const char* kill_var, const char* signal_var);
+  void at(long count) const;
+
+ private:
+  long kill_at_ = -1, signal_at_ = -1;
+  int signal_no_ = 0;
+};
+
 // Thrown by a run that stopped on a signal after writing its state; main() maps it to
 // exit status 128 + signal.
 class Interrupted : public std::runtime_error {

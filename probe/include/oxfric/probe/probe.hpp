@@ -68,13 +68,19 @@ struct ProbeResult {
   CollapseReport collapse;
   int lammps_version = 0;
   int mpi_ranks = 1;
-  long evaluations = 0;
+  long evaluations = 0;                   // energy points of the scans
+  long computed_points = 0;               // of those, computed by this process (the rest replayed)
+  long sync_evaluations = 0;              // extra evaluations restoring the lists after a replay
   double wall_time_s = 0, setup_time_s = 0, scan_time_s = 0;
+  double persist_time_s = 0;              // writing scan_points.csv (part of scan_time_s)
 };
 
+struct ScanState;
 // Runs the probe; LAMMPS log to lammps_log. InputError for inputs, RunError otherwise.
+// state (scan_state.hpp): the scan points are persisted there, and those it holds replayed;
+// Interrupted (signals.hpp) at a point boundary after a stop signal.
 ProbeResult run_probe(const ProbeScene& scene, const std::string& forcefield_path,
-                      const std::string& lammps_log);
+                      const std::string& lammps_log, ScanState* state = nullptr);
 
 // First local minimum of e (index), or -1 if none strictly inside.
 int first_local_minimum(const std::vector<double>& e);

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "oxfric/common/run_folder.hpp"
 #include "oxfric/sph/stable_step.hpp"
 #include "oxfric/sph/statistics.hpp"
 
@@ -20,19 +21,10 @@ namespace oxfric::sph {
 class H5File;
 class Solver;
 
-// What a run's results depend on: the content hashes of its input files and its --set
-// overrides (those of keys that change no result — progress, checkpoint_interval,
-// checkpoint_outputs — left out).
-struct RunIdentity {
-  std::vector<std::pair<std::string, std::string>> items;  // sorted: "input params" -> hash, "set k" -> "k=v"
-  static RunIdentity from_info(const RunInfo* info);
-  // From a summary.yaml's run map (run.inputs "PATH (HASH)", run."set k"); false if absent.
-  static bool from_summary_file(const std::string& path, RunIdentity& id, std::string& status);
-  std::string text() const;                    // one "key\tvalue" per line
-  static RunIdentity parse(const std::string& text);
-  // What differs, in words ("input params: hash ab12.. then, cd34.. now"); empty if none.
-  std::vector<std::string> differences(const RunIdentity& then) const;
-};
+// What a run's results depend on (common/run_folder.hpp): the content hashes of its input
+// files and its --set overrides, those of keys that change no result (progress,
+// checkpoint_interval, checkpoint_outputs) left out.
+RunIdentity run_identity(const RunInfo* info);
 
 // How the CLI wants the folder handled.
 struct StateOptions {
@@ -41,11 +33,8 @@ struct StateOptions {
   bool overwrite = false;      // --overwrite
 };
 
-enum class FolderVerdict { fresh, resume, already_complete };
-// Decides what to do with an output folder whose lock this process holds, removes orphan
-// temporaries and, for a fresh run, the previous run's outputs (summary.yaml first, so that no
-// old status: completed stays beside a new series). InputError naming the folder and what is
-// there when it holds another run's outputs and neither --resume nor --overwrite was given.
+// prepare_run_folder (common/run_folder.hpp) with the sph run's files: summary.yaml the status
+// file, checkpoint.h5 the state --resume continues from.
 FolderVerdict prepare_folder(const std::string& out_dir, const RunIdentity& id,
                              const StateOptions& opt);
 
@@ -81,8 +70,9 @@ void restore_averager(const H5File& f, const std::string& group, BlockAverager& 
 void save_records(H5File& f, const std::string& name, const std::vector<ConvergenceRecord>& r);
 std::vector<ConvergenceRecord> restore_records(const H5File& f, const std::string& name);
 
-// Testing aids (docs/sph.md): OXFRIC_TEST_KILL_AT_STEP=N sends SIGKILL to the process after
-// integration step N, OXFRIC_TEST_SIGNAL_AT_STEP=N:SIG sends signal SIG; called after each step.
+// Testing aids (docs/sph.md, common/signals.hpp): OXFRIC_TEST_KILL_AT_STEP=N sends SIGKILL to
+// the process after integration step N, OXFRIC_TEST_SIGNAL_AT_STEP=N:SIG sends signal SIG;
+// called after each step.
 void test_hooks_after_step(long step);
 
 }  // namespace oxfric::sph
