@@ -161,9 +161,10 @@ def test_folder(scene):
     s = straight(scene)
     # a second probe into a folder in use
     long_scene = f"{WORK}/long_folder.yaml"
-    write(long_scene, scene_text("0.002"))
+    write(long_scene, scene_text("0.0002"))  # 12500 points, written after each: it outlives the test
     d = f"{WORK}/busy"
-    p = subprocess.Popen([OX, "-q", "probe", "--scene", long_scene, "--out", d], stderr=subprocess.PIPE)
+    p = subprocess.Popen([OX, "-q", "probe", "--scene", long_scene, "--out", d, "--checkpoint-interval", "0"],
+                         stderr=subprocess.PIPE)
     t0 = time.time()
     while not os.path.exists(f"{d}/.oxfric.lock") or not open(f"{d}/.oxfric.lock").read().strip():
         if time.time() - t0 > 60:
