@@ -30,14 +30,17 @@ default-run: build $(RUNS)/sph/summary.yaml $(RUNS)/sph/forces.png
 	@sed -n 's/^regime: *//p' $(RUNS)/sph/summary.yaml
 	@echo "== forces and COF against sliding distance: $(RUNS)/sph/forces.png =="
 
+# --overwrite: Make runs a stage only when its output is older than an input, i.e. the folder
+# holds a run of other inputs, which the stage would otherwise refuse (one run per folder,
+# docs/sph.md "State on disk"); the dependency graph is what decides here.
 $(RUNS)/probe/probe.yaml: $(PROBE_INPUTS) | build
-	$(OXFRIC) probe --scene $(PROBE_SCENE) $(PROBE_FF_OPT) --out $(RUNS)/probe
+	$(OXFRIC) probe --scene $(PROBE_SCENE) $(PROBE_FF_OPT) --out $(RUNS)/probe --overwrite
 
 $(RUNS)/params.yaml: $(RUNS)/probe/probe.yaml $(SYSTEM_INPUTS) | build
 	$(OXFRIC) coarsegrain --k $(RUNS)/probe/probe.yaml --system $(SYSTEM) --out $@
 
 $(RUNS)/sph/summary.yaml: $(RUNS)/params.yaml $(SPH_SCENE) | build
-	$(OXFRIC) sph --params $(RUNS)/params.yaml --scene $(SPH_SCENE) --out $(RUNS)/sph
+	$(OXFRIC) sph --params $(RUNS)/params.yaml --scene $(SPH_SCENE) --out $(RUNS)/sph --overwrite
 
 # The per-run picture: friction force, normal force and COF against sliding distance.
 $(RUNS)/sph/forces.png: $(RUNS)/sph/summary.yaml | build
