@@ -33,14 +33,6 @@ find_package(CLI11 REQUIRED)           # libcli11-dev
 find_package(hwy REQUIRED)             # libhwy-dev (Google Highway: the SPH pair loop's SIMD)
 find_package(Gemmi REQUIRED)           # gemmi-dev (+ tao-pegtl-dev, libstb-dev); cmake/FindGemmi.cmake
 
-find_package(Git QUIET)
-set(OXFRIC_GIT "unknown")
-if(GIT_FOUND AND EXISTS ${CMAKE_SOURCE_DIR}/.git)
-  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --tags
-    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE OXFRIC_GIT
-    OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-endif()
-
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(OXFRIC_DATA_DIR ${CMAKE_SOURCE_DIR}/data)
 

@@ -20,17 +20,18 @@ set(SAN -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-f
 add_compile_options(-g -O1 -fsanitize=fuzzer-no-link ${SAN} -Wno-cpp)
 add_link_options(${SAN})
 
-set(OXFRIC_GIT "fuzz")
 set(PROJECT_VERSION 0.1.0)
 set(OXFRIC_DATA_DIR ${ROOT}/data)
 configure_file(${ROOT}/common/src/version.hpp.in ${CMAKE_BINARY_DIR}/generated/oxfric/common/version.hpp @ONLY)
+file(WRITE ${CMAKE_BINARY_DIR}/generated/git_revision.cpp
+  "namespace oxfric {\nconst char* git_revision() { return \"fuzz\"; }\n}\n")
 
 # The loaders and what they call: YAML reading, the scene / params / system / force-field /
 # CIF readers and the two plan checks.
 add_library(oxfric_loaders STATIC
   ${ROOT}/common/src/errors.cpp ${ROOT}/common/src/yaml_reader.cpp
   ${ROOT}/common/src/atomic_file.cpp ${ROOT}/common/src/log.cpp ${ROOT}/common/src/hash.cpp
-  ${ROOT}/common/src/run_info.cpp
+  ${ROOT}/common/src/run_info.cpp ${CMAKE_BINARY_DIR}/generated/git_revision.cpp
   ${ROOT}/coarsegrain/src/compute.cpp ${ROOT}/coarsegrain/src/inputs.cpp
   ${ROOT}/coarsegrain/src/params_io.cpp ${ROOT}/coarsegrain/src/quantity_io.cpp
   ${ROOT}/sph/src/scene.cpp ${ROOT}/sph/src/plan.cpp ${ROOT}/sph/src/reference_systems.cpp

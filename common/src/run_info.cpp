@@ -23,7 +23,7 @@ void set_command_line(int argc, char** argv) {
 const std::string& command_line() { return g_command_line; }
 
 std::string version_string() {
-  return std::string("oxfric ") + OXFRIC_VERSION + " (git " + OXFRIC_GIT + ")";
+  return std::string("oxfric ") + OXFRIC_VERSION + " (git " + git_revision() + ")";
 }
 
 std::string utc_now_iso8601() {
@@ -59,7 +59,7 @@ void RunInfo::emit(YAML::Emitter& out) const {
   out << YAML::Key << "run" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "program" << YAML::Value << "oxfric";
   out << YAML::Key << "version" << YAML::Value << OXFRIC_VERSION;
-  out << YAML::Key << "git" << YAML::Value << OXFRIC_GIT;
+  out << YAML::Key << "git" << YAML::Value << git_revision();
   out << YAML::Key << "stage" << YAML::Value << stage;
   out << YAML::Key << "command" << YAML::Value << command_line;
   char host[256] = {0};

@@ -35,6 +35,7 @@ std::pair<std::string, std::string> split_recorded_input(const std::string& reco
 void set_command_line(int argc, char** argv);
 const std::string& command_line();
 std::string version_string();  // "oxfric 0.1.0 (git ...)"
+const char* git_revision();    // `git describe --dirty` at build time (cmake/git_revision.cmake)
 std::string utc_now_iso8601();
 
 // Helpers for output YAML: key: {value: v, error: e, unit: u}
