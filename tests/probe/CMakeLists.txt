@@ -6,5 +6,12 @@ target_compile_definitions(test_probe_lammps PRIVATE LAMMPS_LIB_MPI)
 # Each pair form against the direct sum, the published fields, Buckingham's collapse.
 oxfric_add_gtest(test_probe_pair_forms SOURCES test_pair_forms.cpp LIBS oxfric_probe oxfric_common LABEL fast)
 # Drives the oxfric binary: bad inputs, the end-to-end interface, mpirun.
-oxfric_add_gtest(test_probe_cli SOURCES test_cli.cpp LIBS oxfric_common LABEL slow)
+oxfric_add_gtest(test_probe_cli SOURCES test_cli.cpp LIBS oxfric_probe oxfric_common LABEL slow)
 add_dependencies(test_probe_cli oxfric)
+# The probe's z_min, PPPM and DSF against references computed in the test: the direct pair
+# sum's first minimum, and LAMMPS's Ewald sum set up by the test itself (~10 s); one case
+# drives the oxfric binary with a PPPM scene.
+oxfric_add_gtest(test_probe_references SOURCES test_references.cpp
+  LIBS oxfric_probe oxfric_common LAMMPS::lammps MPI::MPI_CXX LABEL fast)
+target_compile_definitions(test_probe_references PRIVATE LAMMPS_LIB_MPI)
+add_dependencies(test_probe_references oxfric)

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "probe_test_util.hpp"
+#include "reference_minimum.hpp"
 
 namespace fs = std::filesystem;
 using oxfric::test::source_path;
@@ -148,7 +149,10 @@ TEST(ProbeCli, TinyRunWritesTheInterface) {
   EXPECT_EQ(p["z_min"]["unit"].as<std::string>(), "A");
   EXPECT_EQ(p["schema"].as<std::string>(), "oxfric/probe");
   EXPECT_EQ(p["material"]["formula"].as<std::string>(), "Al2O3");
-  EXPECT_GT(p["z_min"]["value"].as<double>(), 0.5);
+  // z_min against the direct pair sum's first minimum (0.5636 A; the grid point 0.56 is 0.18
+  // step below it, so an unrefined or wrongly refined minimum is >= 0.0036 A off)
+  EXPECT_NEAR(p["z_min"]["value"].as<double>(),
+              oxfric::test::direct_sum_first_minimum((d / "scene.yaml").string()), 1e-3);
   EXPECT_TRUE(fs::exists(d / "out" / "curves.csv"));
   EXPECT_TRUE(fs::exists(d / "out" / "curves.h5"));
   EXPECT_TRUE(p["paper_reference"]["k_x"]);

@@ -134,22 +134,4 @@ TEST(LammpsProbe, PppmWithIntraSlabExclusionsIsRefused) {
   EXPECT_THROW(LammpsEnergy(s, t.ff, interaction_of(t), engine_options(true)), RunError);
 }
 
-TEST(LammpsProbe, DsfConvergesToThePppmReferenceAsTheCutoffGrows) {
-  // PPPM (group/group with its k-space part, slab correction) is the long-range
-  // reference: converged in its accuracy, and approached by DSF as r_c grows.
-  auto energy = [](const char* yaml, bool pppm) {
-    Tiny t = tiny(yaml);
-    SlabSystem s = slabs(t, 0);
-    LammpsEnergy l(s, t.ff, interaction_of(t), engine_options(!pppm));
-    return l.energy_at(Eigen::Vector3d(0, 0, 0.5));
-  };
-  const double p5 = energy("{lj_cutoff: 10.0, coulomb: {method: pppm, cutoff: 10.0, accuracy: 1.0e-5}}", true);
-  const double p7 = energy("{lj_cutoff: 10.0, coulomb: {method: pppm, cutoff: 10.0, accuracy: 1.0e-7}}", true);
-  EXPECT_NEAR(p5, p7, 1e-3 * std::abs(p7));
-  const double d8 = energy("{lj_cutoff: 10.0, coulomb: {method: dsf, cutoff: 8.0, alpha: 0.2}}", false);
-  const double d12 = energy("{lj_cutoff: 10.0, coulomb: {method: dsf, cutoff: 12.0, alpha: 0.2}}", false);
-  const double d24 = energy("{lj_cutoff: 10.0, coulomb: {method: dsf, cutoff: 24.0, alpha: 0.1}}", false);
-  EXPECT_LT(std::abs(d12 - p7), std::abs(d8 - p7));
-  EXPECT_LT(std::abs(d24 - p7), std::abs(d12 - p7));
-  EXPECT_LT(std::abs(d24 - p7), 0.06 * std::abs(p7));
-}
+// PPPM and DSF against an Ewald reference: test_references.cpp.

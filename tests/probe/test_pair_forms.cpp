@@ -204,25 +204,7 @@ TEST(PairForms, MorseR12TaperOfTheR12TermIsLammpsLennardMdf) {
   expect_matches_direct_sum(s, in, 1e-8);
 }
 
-TEST(PairForms, PppmWithHybridMatchesDsfAtLargeCutoff) {
-  // PPPM goes through group/group with its k-space part; the short-range forms are the
-  // same sub-styles, so the energy approaches DSF with a long cut-off.
-  Slabs s = setup(source_path("data/forcefields/pedone2006.yaml"));
-  Interaction p = s.ff.interaction;
-  p.coulomb = CoulombMethod::pppm;
-  p.coulomb_cutoff_A = 10.0;
-  p.pppm_accuracy = 1e-6;
-  EngineOptions e = engine_options();
-  e.exclude_intra = false;
-  LammpsEnergy a(s.slabs, s.ff, p, e);
-  const double ep = a.energy_at(Eigen::Vector3d(0, 0, 0.5));
-  Interaction d = s.ff.interaction;
-  d.coulomb_cutoff_A = 24.0;
-  d.dsf_alpha_per_A = 0.1;
-  LammpsEnergy b(s.slabs, s.ff, d, engine_options());
-  const double ed = b.energy_at(Eigen::Vector3d(0, 0, 0.5));
-  EXPECT_NEAR(ep, ed, 0.06 * std::abs(ep));
-}
+// PPPM through hybrid/overlay against Ewald: test_references.cpp.
 
 // --- Buckingham collapse -----------------------------------------------------------------
 
