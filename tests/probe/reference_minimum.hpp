@@ -30,12 +30,13 @@ inline double golden_minimum(const std::function<double(double)>& f, double a, d
   return 0.5 * (a + b);
 }
 
-// First minimum of f(g) for g from lo: bracketed on a coarse grid, refined by golden section.
-inline double first_minimum(const std::function<double(double)>& f, double lo, double hi, double coarse) {
+// First minimum of f(g) for g from lo: bracketed on a coarse grid, refined by golden section to tol.
+inline double first_minimum(const std::function<double(double)>& f, double lo, double hi, double coarse,
+                            double tol = 1e-6) {
   double g0 = lo, e0 = f(lo), g1 = lo + coarse, e1 = f(g1);
   for (double g2 = g1 + coarse; g2 <= hi + 1e-12; g2 += coarse) {
     const double e2 = f(g2);
-    if (e1 < e0 && e1 <= e2) return golden_minimum(f, g0, g2, 1e-6);
+    if (e1 < e0 && e1 <= e2) return golden_minimum(f, g0, g2, tol);
     g0 = g1, e0 = e1, g1 = g2, e1 = e2;
   }
   ADD_FAILURE() << "no minimum of the reference curve in [" << lo << ", " << hi << "]";

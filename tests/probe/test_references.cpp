@@ -36,7 +36,6 @@
 using namespace oxfric;
 using namespace oxfric::probe;
 using oxfric::test::first_minimum;
-using oxfric::test::golden_minimum;
 using oxfric::test::source_path;
 
 namespace {
@@ -210,15 +209,17 @@ const Reference& reference() {
     const SlabSystem s = untrimmed_slabs(sc, crystal, ff);
     EwaldReference ew(s, ff, 10.0, kEwaldAccuracy, kSlabFactor);
     const double g0 = s.reference_gap;
+    std::vector<double> offsets;  // the scene's lateral points, +-0.2 A in 0.02 A steps
+    for (int i = -10; i <= 10; ++i) offsets.push_back(0.02 * i);
     auto lateral_k = [&](double z) {
       std::vector<double> e;
-      for (double t : R.pppm.x.curve.displacement) e.push_back(ew.energy_at(Eigen::Vector3d(t, 0, z - g0)));
-      return fitted_k(R.pppm.x.curve.displacement, e);
+      for (double t : offsets) e.push_back(ew.energy_at(Eigen::Vector3d(t, 0, z - g0)));
+      return fitted_k(offsets, e);
     };
     R.pppm_kx_ewald = lateral_k(R.pppm.z_min);
     for (double g : R.pppm.z_curve.displacement) R.pppm_z_ewald.push_back(ew.energy_at(Eigen::Vector3d(0, 0, g - g0)));
     auto E = [&](double g) { return ew.energy_at(Eigen::Vector3d(0, 0, g - g0)); };
-    R.z_min = golden_minimum(E, R.pppm.z_min - 0.01, R.pppm.z_min + 0.01, 2e-5);
+    R.z_min = first_minimum(E, 0.45, 0.75, 0.03, 2e-5);
     R.E_min = E(R.z_min);
     R.k_x = lateral_k(R.z_min);
     std::printf("Ewald (%g, slab %g): z_min %.5f A, k_x %.5f eV/A^2, E_min %.6f eV; PPPM 1e-5 probe: "
