@@ -94,16 +94,29 @@ TEST(coarsegrain_Table1, Al2O3SpringsWithPaperFactorWithinThePrecisionOfThePrint
   }
 }
 
-// The table's Al2O3 K imply k = K n / 16.0 = 0.505505, 1.494386: the text's values are these
-// truncated to 4 decimals (1.494386 would round to 1.4944), and all three rows agree.
-TEST(coarsegrain_Table1, TableImpliesTheTextsAl2O3KTruncated) {
+// The table's Al2O3 K imply k = K n / 16.0 = 0.505505, 1.494386: the k that coarse_grain()
+// takes from the preset (k_atom in params) is these truncated to 4 decimals, the text's 0.5055
+// and 1.4943 (1.494386 would round to 1.4944), in all three rows; and K = 16.0 k / n maps it
+// back onto the table's K within that truncation.
+TEST(coarsegrain_Table1, CoarseGrainedKIsTheKTheTableImpliesTruncated) {
   for (const char* name : {"A1000", "A1500", "A3000"}) {
     YAML::Node row = tables()["table1"][name];
     const int n = row["n_x"].as<int>();
-    double kx = row["K_x"].as<double>() * 1e-3 * n / 16.0;
-    double ky = row["K_y"].as<double>() * 1e-3 * n / 16.0;
-    EXPECT_NEAR(std::floor(kx * 1e4 + 1e-9) / 1e4, 0.5055, 1e-12) << name << " k_x " << kx;
-    EXPECT_NEAR(std::floor(ky * 1e4 + 1e-9) / 1e4, 1.4943, 1e-12) << name << " k_y " << ky;
+    const Params p = params_for(name, UnitConvention::paper);
+    const double kx = row["K_x"].as<double>() * 1e-3 * n / 16.0;
+    const double ky = row["K_y"].as<double>() * 1e-3 * n / 16.0;
+    EXPECT_NEAR(p.k_atom_x.value, std::floor(kx * 1e4 + 1e-9) / 1e4, 1e-12) << name << " k_x " << kx;
+    EXPECT_NEAR(p.k_atom_y.value, std::floor(ky * 1e4 + 1e-9) / 1e4, 1e-12) << name << " k_y " << ky;
+    EXPECT_NEAR(p.K_x.value * n / 16.0, p.k_atom_x.value, 1e-12) << name;
+    EXPECT_NEAR(p.K_y.value * n / 16.0, p.k_atom_y.value, 1e-12) << name;
+  }
+  // Fe2O3: the k is the F1000 row's quotient, every digit kept, so each row gives its table K
+  for (const char* name : {"F1000", "F1500", "F3000"}) {
+    YAML::Node row = tables()["table1"][name];
+    const int n = row["n_x"].as<int>();
+    const Params p = params_for(name, UnitConvention::paper);
+    EXPECT_NEAR(p.k_atom_x.value, row["K_x"].as<double>() * 1e-3 * n / 16.0, 16 * 1e-5 * 1e-3 * n / 16.0 + 1e-12) << name;
+    EXPECT_NEAR(p.k_atom_y.value, row["K_y"].as<double>() * 1e-3 * n / 16.0, 16 * 1e-5 * 1e-3 * n / 16.0 + 1e-12) << name;
   }
 }
 
