@@ -315,3 +315,40 @@ TEST_F(BadInputs, ExitZeroForHelpVersionAndAGoodRun) {
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(fs::exists(d / "p.yaml"));
 }
+
+// Exit 3 for a failed write (README "Exit codes": an I/O error, one line naming the file), for
+// the two stages the table above has no write failure of. A file-size limit of 0 (20 blocks
+// for sph, so that the run starts and its series fails) stands in for a full disk; SIGXFSZ is
+// ignored so that write() fails with EFBIG instead of killing the process. Only the oxfric
+// process is limited: the message goes through a pipe. (The probe's Open MPI start-up fails
+// under such a limit before oxfric runs; its exit 3 is the LAMMPS error case above.)
+TEST_F(BadInputs, AFailedWriteExitsThreeNamingTheFileForCoarsegrainAndSph) {
+  const fs::path d = root / "write-fails";
+  fs::create_directories(d);
+  auto limited = [&](const std::string& blocks, const std::string& args) {
+    const std::string cmd = "bash -c \"(trap '' XFSZ; ulimit -f " + blocks + "; exec " + kBinary + " -q " +
+                            args + ") 2>&1 | cat > " + (d / "log.txt").string() + "; exit \\${PIPESTATUS[0]}\"";
+    const int st = std::system(cmd.c_str());
+    return Result{WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st), read((d / "log.txt").string())};
+  };
+  const fs::path p = d / "params.yaml";
+  Result r = limited("0", "coarsegrain --k " + src("data/presets/paper-k.yaml") + " --system " +
+                              src("data/systems/A1000.yaml") + " --out " + p.string());
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("run failed: cannot write " + p.string()), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(p));
+  for (const auto& e : fs::directory_iterator(d))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+
+  // a good params.yaml of the tiny SPH system, then a run whose series.csv cannot be written
+  ASSERT_EQ(run("-q coarsegrain --k " + src("data/presets/paper-k.yaml") + " --system " +
+                    src("tests/sph/data/tiny-system.yaml") + " --materials " + src("data/materials") +
+                    " --out " + p.string(), d).code, 0);
+  r = limited("20", "sph --params " + p.string() + " --scene " + src("data/scenes/sph-default.yaml") +
+                        " --out " + (d / "sph").string() +
+                        " --threads 1 --set settle_distance=0.5e-6 --set slide_distance=4e-6 --set progress=false");
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("run failed: cannot write " + (d / "sph").string() + "/"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d / "sph" / "summary.yaml"));
+  EXPECT_LT(std::count(r.output.begin(), r.output.end(), '\n'), 3) << r.output;
+}
