@@ -2,3 +2,6 @@
 # exit-code table (README "Exit codes").
 oxfric_add_gtest(test_bad_inputs SOURCES test_bad_inputs.cpp LIBS oxfric_common LABEL slow)
 add_dependencies(test_bad_inputs oxfric)
+# 'make all' re-runs exactly the stages downstream of a changed input (make -n / make -q in a
+# temporary copy of the Makefile, pipeline/ and data/; nothing is computed).
+oxfric_add_gtest(test_pipeline SOURCES test_pipeline.cpp LIBS oxfric_common LABEL fast)
