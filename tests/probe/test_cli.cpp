@@ -200,7 +200,10 @@ TEST(ProbeCli, TinyRunMatchesGoldenReference) {
 }
 
 TEST(ProbeCli, MpirunTwoRanksGivesTheSerialAnswer) {
-  if (std::system("command -v mpirun >/dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
+  // Open MPI is a dependency (openmpi-bin, 'make deps'): without mpirun this fails, never skips.
+  // --allow-run-as-root: CI and containers run as root, which Open MPI refuses by default.
+  ASSERT_EQ(std::system("command -v mpirun >/dev/null 2>&1"), 0)
+      << "mpirun not found: install Open MPI (openmpi-bin, 'make deps')";
   auto d1 = oxfric::test::fresh_dir("cli1");
   auto d2 = oxfric::test::fresh_dir("cli2");
   YAML::Node serial = run_tiny(d1, "");
