@@ -78,8 +78,7 @@ double fitted_k(const std::vector<double>& s, const std::vector<double>& e) {
 class EwaldReference {
  public:
   EwaldReference(const SlabSystem& s, const ForceField& ff, double cutoff, double accuracy,
-                 double slab_factor)
-      : s_(s) {
+                 double slab_factor) {
     ensure_mpi();
     const char* args[] = {"ref", "-screen", "none", "-log", "none", "-nocite"};
     lmp_ = lammps_open(6, const_cast<char**>(args), MPI_COMM_WORLD, nullptr);
@@ -135,7 +134,6 @@ class EwaldReference {
   }
 
  private:
-  const SlabSystem& s_;
   void* lmp_ = nullptr;
   Eigen::Vector3d at_ = Eigen::Vector3d::Zero();
 };
