@@ -6,7 +6,7 @@ target_compile_definitions(test_probe_lammps PRIVATE LAMMPS_LIB_MPI)
 # Each pair form against the direct sum, the published fields, Buckingham's collapse.
 oxfric_add_gtest(test_probe_pair_forms SOURCES test_pair_forms.cpp LIBS oxfric_probe oxfric_common LABEL fast)
 # Drives the oxfric binary: bad inputs, the end-to-end interface, mpirun.
-oxfric_add_gtest(test_probe_cli SOURCES test_cli.cpp LIBS oxfric_common LABEL slow)
+oxfric_add_gtest(test_probe_cli SOURCES test_cli.cpp LIBS oxfric_probe oxfric_common LABEL slow)
 add_dependencies(test_probe_cli oxfric)
 # State on disk (docs/probe.md): SIGINT/SIGTERM at a scan point, kill -9 + --resume against a
 # straight probe, one probe per folder; through the binary on a tiny scene, ~30 s in all.
@@ -19,3 +19,10 @@ if(Python3_Interpreter_FOUND)
     set_tests_properties(probe_state_on_disk_${part} PROPERTIES LABELS fast TIMEOUT 300)
   endforeach()
 endif()
+# The probe's z_min, PPPM and DSF against references computed in the test: the direct pair
+# sum's first minimum, and LAMMPS's Ewald sum set up by the test itself (~10 s); one case
+# drives the oxfric binary with a PPPM scene.
+oxfric_add_gtest(test_probe_references SOURCES test_references.cpp
+  LIBS oxfric_probe oxfric_common LAMMPS::lammps MPI::MPI_CXX LABEL fast)
+target_compile_definitions(test_probe_references PRIVATE LAMMPS_LIB_MPI)
+add_dependencies(test_probe_references oxfric)
