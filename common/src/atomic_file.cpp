@@ -1,5 +1,6 @@
 #include "oxfric/common/atomic_file.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -26,6 +27,29 @@ void commit_temp(const std::filesystem::path& temp, const std::filesystem::path&
                    ec.message());
   }
 }
+
+namespace {
+
+// The errno of a failed write that an ofstream did not keep: the stream fails while it writes
+// its buffer (a large file on a full disk, a file-size limit), long before commit() looks, and
+// errno has been overwritten since. The failure is repeated with one POSIX write at the end of
+// the temporary file (which is removed afterwards): a full disk or a size limit fails again
+// with its own errno (ENOSPC, EFBIG, EDQUOT, EROFS...).
+int repeat_write_errno(const std::filesystem::path& temp) {
+  const int fd = ::open(temp.c_str(), O_WRONLY | O_APPEND);
+  if (fd < 0) return errno;
+  const char byte = 0;
+  const ssize_t n = ::write(fd, &byte, 1);
+  const int err = n == 1 ? 0 : (errno ? errno : EIO);
+  ::close(fd);
+  return err;
+}
+
+std::string write_reason(int err) {
+  return err ? std::strerror(err) : "write error (the reason was not kept and did not repeat)";
+}
+
+}  // namespace
 
 AtomicFile::AtomicFile(std::filesystem::path target, std::ios::openmode mode)
     : target_(std::move(target)) {
@@ -55,19 +79,20 @@ void AtomicFile::commit() {
   errno = 0;
   out_.flush();
   if (!out_) {
-    const int err = errno;
+    int err = errno;
     out_.close();
+    if (!err) err = repeat_write_errno(temp_);
     std::error_code ec;
     std::filesystem::remove(temp_, ec);
-    throw RunError("cannot write " + target_.string() + ": " +
-                   (err ? std::strerror(err) : "write error"));
+    throw RunError("cannot write " + target_.string() + ": " + write_reason(err));
   }
   out_.close();
   if (!out_) {  // the close flushes too (e.g. disk full): no partial file is left
-    const int err = errno;
+    int err = errno;
+    if (!err) err = repeat_write_errno(temp_);
     std::error_code ec;
     std::filesystem::remove(temp_, ec);
-    throw RunError("cannot write " + target_.string() + ": " + (err ? std::strerror(err) : "write error"));
+    throw RunError("cannot write " + target_.string() + ": " + write_reason(err));
   }
   commit_temp(temp_, target_);
   committed_ = true;

@@ -3,6 +3,9 @@
 // naming the file (or --set / the option) and the key, and no output written. The classes and
 // counts are those of docs/errors.md; the test prints the table it checked.
 #include <gtest/gtest.h>
+
+#include <cerrno>
+#include <cstring>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -336,6 +339,8 @@ TEST_F(BadInputs, AFailedWriteExitsThreeNamingTheFileForCoarsegrainAndSph) {
                               src("data/systems/A1000.yaml") + " --out " + p.string());
   EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("run failed: cannot write " + p.string()), std::string::npos) << r.output;
+  // the reason is the errno text of the size limit, not a bare "write error"
+  EXPECT_NE(r.output.find(std::strerror(EFBIG)), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(p));
   for (const auto& e : fs::directory_iterator(d))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
@@ -349,6 +354,7 @@ TEST_F(BadInputs, AFailedWriteExitsThreeNamingTheFileForCoarsegrainAndSph) {
                         " --threads 1 --set settle_distance=0.5e-6 --set slide_distance=4e-6 --set progress=false");
   EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("run failed: cannot write " + (d / "sph").string() + "/"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(std::strerror(EFBIG)), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(d / "sph" / "summary.yaml"));
   EXPECT_LT(std::count(r.output.begin(), r.output.end(), '\n'), 3) << r.output;
 }
