@@ -77,6 +77,10 @@ body_model: elastic         # elastic: SPH bodies (the paper's). rigid: each bod
                             # (the elastic run reports its elastic share); docs/sph.md
 pt_spring_constant: params  # N/m per slider particle, eq. (5); params = params.yaml K (the paper's
                             # cantilever value); data/scenes/sph-stick-slip.yaml softens it
+pt_spring_constant_normal: lateral  # N/m per slider particle, the z part of eq. (5); lateral =
+                            # pt_spring_constant (eq. 5 as printed: one isotropic spring);
+                            # params = params.yaml K. sph-stick-slip.yaml keeps the paper's K
+                            # normal to the interface while softening the lateral support
 # --- plan limits: checked before any work; a run past one is refused naming the key ---
 max_outputs: 1.0e6          # output intervals (series.csv rows, ~200 B each); default run: ~1200
 max_steps: 1.0e8            # integration steps, estimated from the stable step (A3000: ~2400)

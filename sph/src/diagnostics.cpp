@@ -25,6 +25,25 @@ double Solver::max_relative_speed() const {
 
 ContactForces Solver::contact_forces() const {
   ContactForces cf;
+  if (rigid_) {  // closed form: one displacement per body (rigid.hpp); no particle visited
+    if (sys_.slider < 0) return cf;
+    const int sl = rigid_->slider();
+    const Body& B = sys_.bodies[static_cast<std::size_t>(sl)];
+    if (model_.interface) {
+      const RigidBodies::ContactSums c = rigid_->contact_sums(*law_);
+      cf.interface = c.force;
+      cf.pairs = c.active;
+    }
+    if (B.pt_spring && model_.pt_springs()) {
+      const Vec3 f = pt_spring_force(model_.K_pt, model_.K_normal(), {}, model_.drive_distance(t_),
+                                     model_.axis, rigid_->u[sl]);
+      const double n = static_cast<double>(B.contact.size());
+      cf.spring = {n * f.x, n * f.y, n * f.z};
+    }
+    cf.friction = model_.axis == 0 ? cf.spring.x + cf.interface.x : cf.spring.y + cf.interface.y;
+    cf.normal = cf.spring.z + cf.interface.z;
+    return cf;
+  }
   const Particles& p = sys_.p;
   const State& s = p.cur;
   if (sys_.slider < 0) return cf;
@@ -39,8 +58,8 @@ ContactForces Solver::contact_forces() const {
     cf.interface.x += fx[i];
     cf.interface.y += fy[i];
     cf.interface.z += fz[i];
-    if (sl.pt_spring && model_.K_pt > 0) {
-      const Vec3 f = pt_spring_force(model_.K_pt, {p.x0[i], p.y0[i], p.z0[i]}, X, model_.axis,
+    if (sl.pt_spring && model_.pt_springs()) {
+      const Vec3 f = pt_spring_force(model_.K_pt, model_.K_normal(), {p.x0[i], p.y0[i], p.z0[i]}, X, model_.axis,
                                      {s.x[i], s.y[i], s.z[i]});
       cf.spring.x += f.x;
       cf.spring.y += f.y;
@@ -56,23 +75,34 @@ ContactForces Solver::contact_forces() const {
 
 Energies Solver::energies() const {
   Energies e;
+  if (rigid_) {  // closed form: sum over the two bodies (rigid.hpp); no internal energy
+    const double X = model_.drive_distance(t_);
+    for (int b = 0; b < 2; ++b) {
+      const Vec3& w = rigid_->w[b];
+      e.kinetic += 0.5 * rigid_->mass[b] * dot(w, w);
+      if (rigid_->n_spring[b] > 0 && model_.pt_springs())
+        e.spring += rigid_->n_spring[b] * pt_spring_energy(model_.K_pt, model_.K_normal(), {}, X,
+                                                           model_.axis, rigid_->u[b]);
+    }
+    if (model_.interface) e.interface = rigid_->contact_sums(*law_).energy;
+    return e;
+  }
   const Particles& p = sys_.p;
   const State& s = p.cur;
   const double X = model_.drive_distance(t_);
   for (std::size_t i = 0; i < p.n_owned; ++i) {
     e.kinetic += 0.5 * p.m[i] * (s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i]);
     e.internal += p.m[i] * s.u[i];
-    if (sys_.bodies[p.body[i]].pt_spring && model_.K_pt > 0) {
-      const Vec3 f = pt_spring_force(1.0, {p.x0[i], p.y0[i], p.z0[i]}, X, model_.axis,
-                                     {s.x[i], s.y[i], s.z[i]});
-      e.spring += 0.5 * model_.K_pt * dot(f, f);
-    }
+    if (sys_.bodies[p.body[i]].pt_spring && model_.pt_springs())
+      e.spring += pt_spring_energy(model_.K_pt, model_.K_normal(), {p.x0[i], p.y0[i], p.z0[i]}, X,
+                                   model_.axis, {s.x[i], s.y[i], s.z[i]});
   }
   if (model_.interface) e.interface = interface_energy(*law_, lists_.contact, s);
   return e;
 }
 
 Vec3 Solver::momentum() const {
+  ensure_particles();
   const Particles& p = sys_.p;
   Vec3 m;
   for (std::size_t i = 0; i < p.n_owned; ++i) {

@@ -52,8 +52,8 @@ void add_external_powers(EnergyLedger& L, const System& sys, const Model& M, con
       wint += fx[i] * v.x + fy[i] * v.y + fz[i] * v.z;
       fe = {fx[i], fy[i], fz[i]};
     }
-    if (b.pt_spring && M.K_pt > 0) {
-      const Vec3 f = pt_spring_force(M.K_pt, {p.x0[i], p.y0[i], p.z0[i]}, X, M.axis, {s.x[i], s.y[i], s.z[i]});
+    if (b.pt_spring && M.pt_springs()) {
+      const Vec3 f = pt_spring_force(M.K_pt, M.K_normal(), {p.x0[i], p.y0[i], p.z0[i]}, X, M.axis, {s.x[i], s.y[i], s.z[i]});
       anchor += V * (M.axis == 0 ? f.x : f.y);
       fe = {fe.x + f.x, fe.y + f.y, fe.z + f.z};
     }

@@ -58,8 +58,8 @@ FinishResult finish_rates(System& sys, const Model& M, const State& s, double t,
                                           b.driven ? V : 0.0, M.axis);
         f.x += fd.x; f.y += fd.y; f.z += fd.z;
       }
-      if (b.pt_spring && M.K_pt > 0) {
-        const Vec3 fs = pt_spring_force(M.K_pt, {p.x0[i], p.y0[i], p.z0[i]}, X, M.axis,
+      if (b.pt_spring && M.pt_springs()) {
+        const Vec3 fs = pt_spring_force(M.K_pt, M.K_normal(), {p.x0[i], p.y0[i], p.z0[i]}, X, M.axis,
                                         {s.x[i], s.y[i], s.z[i]});
         f.x += fs.x; f.y += fs.y; f.z += fs.z;
       }

@@ -32,6 +32,19 @@ std::unique_ptr<InterfaceLaw> make_interface_law(const std::string& name, const 
   throw InputError(file, "interface_law", "unknown interface law '" + name + "' (known: " + known + ")");
 }
 
+Vec3 InterfaceLaw::force_sum(const Vec3* r0, std::size_t n, const Vec3& d, long* clamps) const {
+  Vec3 f;
+  long c = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    bool cl = false;
+    const Vec3 g = force({r0[k].x + d.x, r0[k].y + d.y, r0[k].z + d.z}, &cl);
+    f = {f.x + g.x, f.y + g.y, f.z + g.z};
+    c += cl;
+  }
+  if (clamps) *clamps += c;
+  return f;
+}
+
 long interface_pass(const InterfaceLaw& law, const ContactList& list, const State& s,
                     std::vector<double>& fx, std::vector<double>& fy, std::vector<double>& fz,
                     std::size_t* active) {

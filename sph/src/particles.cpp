@@ -2,6 +2,8 @@
 // particles.hpp.
 #include "oxfric/sph/particles.hpp"
 
+#include <type_traits>
+
 #include "oxfric/common/format.hpp"
 
 namespace oxfric::sph {
@@ -26,8 +28,10 @@ void Particles::resize(std::size_t n) {
 void Particles::permute(const std::vector<std::size_t>& perm) {
   const std::size_t n = perm.size();
   auto apply = [&](auto& v) {
-    auto w = v;
-    for (std::size_t k = 0; k < n; ++k) w[k] = v[perm[k]];
+    std::remove_reference_t<decltype(v)> w;
+    w.reserve(v.size());  // each element written once (no copy of v first: page faults)
+    for (std::size_t k = 0; k < n; ++k) w.push_back(v[perm[k]]);
+    for (std::size_t k = n; k < v.size(); ++k) w.push_back(v[k]);
     v.swap(w);
   };
   for_each_constant(*this, apply);

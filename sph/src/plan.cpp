@@ -216,14 +216,23 @@ WorkPlan plan_run(const coarsegrain::Params& P, const Scene& sc, const std::stri
         plan.blocks, sc.slide_distance, plan.block_length, 2 * plan.block_length));
 
   // --- stable step (estimate: the run computes it from the particles) ----------------------
-  const double cfl = sc.cfl * plan.h / (plan.c_s + sc.velocity);
+  // body_model: rigid has no sound-speed limit and no inner pairs (rigid.hpp)
+  const bool rigid = sc.body_model == "rigid";
+  const double cfl = rigid ? std::numeric_limits<double>::infinity()
+                           : sc.cfl * plan.h / (plan.c_s + sc.velocity);
   // interface pairs per contact particle: lattice points of the facing layer within
   // sqrt(h^2 - gap^2) laterally (+ the nearest), as the stiffest case
   const double area = std::sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
   const double reach2 = std::max(0.0, plan.h * plan.h - P.initial_gap * P.initial_gap);
   const double pairs = area > 0 ? std::floor(kPi * reach2 / area) + 1 : 1;
   const double kint = std::max({P.K_x.value, P.K_y.value, sc.kz_over_kx * P.K_x.value});
-  const double omega = std::sqrt((P.K.value + kint * pairs) / P.M_CG.value);
+  // the PT spring as the run uses it (scene keys pt_spring_constant[_normal], setup.cpp);
+  // for rigid bodies this per-particle bound is above the body's omega (a safe estimate)
+  const double K_lat = sc.pt_spring_constant > 0 ? sc.pt_spring_constant : P.K.value;
+  const double K_nor = sc.pt_spring_constant_normal < 0   ? K_lat
+                       : sc.pt_spring_constant_normal > 0 ? sc.pt_spring_constant_normal
+                                                          : P.K.value;
+  const double omega = std::sqrt((std::max(K_lat, K_nor) + kint * pairs) / P.M_CG.value);
   const double spring = sc.spring_safety * 2.0 / omega;
   const double damping = sc.gamma_dis > 0 ? sc.damping_safety * 2.0 / sc.gamma_dis
                                           : std::numeric_limits<double>::infinity();
@@ -268,6 +277,10 @@ WorkPlan plan_run(const coarsegrain::Params& P, const Scene& sc, const std::stri
                                            plan.neighbours, plan.threads,
                                            sc.neighbour_list == "full");
   plan.pair_evaluations = plan.steps * plan.particles * plan.neighbours;
+  if (rigid) {  // no inner list: the work is the interface pairs of the contact layer
+    plan.neighbours = 0;
+    plan.pair_evaluations = plan.steps * static_cast<double>(P.slider.N_x) * P.slider.N_y * pairs;
+  }
   if (plan.pair_evaluations > sc.max_pair_evaluations) {
     const Scene d;
     const double rh = sc.h_factor / d.h_factor, rc = sc.cutoff / d.cutoff,

@@ -52,6 +52,7 @@ void RigidBodies::initialise(const System& sys, const Model& m, const InterfaceL
 }
 
 void RigidBodies::rebuild(const System& sys, const Vec3& d) {
+  sums_valid_ = false;
   const Particles& p = sys.p;
   list_.i.clear();
   list_.j.clear();
@@ -91,15 +92,24 @@ void RigidBodies::rebuild(const System& sys, const Vec3& d) {
 }
 
 Vec3 RigidBodies::interface_force(const InterfaceLaw& law, const Vec3& d, long* clamps) const {
-  Vec3 f;
-  long c = 0;
+  return law.force_sum(r0ij_.data(), r0ij_.size(), d, clamps);
+}
+
+RigidBodies::ContactSums RigidBodies::contact_sums(const InterfaceLaw& law) const {
+  const Vec3 d = sub(u[sl_], u[sub_]);
+  if (sums_valid_ && d.x == sums_d_.x && d.y == sums_d_.y && d.z == sums_d_.z) return sums_;
+  ContactSums c;
+  c.force = law.force_sum(r0ij_.data(), r0ij_.size(), d, nullptr);
+  const double h2 = law.params().h * law.params().h;
   for (const Vec3& r0 : r0ij_) {
-    bool cl = false;
-    f = add(f, law.force(add(r0, d), &cl));
-    c += cl;
+    const Vec3 r = add(r0, d);
+    c.energy += law.energy(r);
+    if (dot(r, r) < h2) ++c.active;
   }
-  if (clamps) *clamps += c;
-  return f;
+  sums_ = c;  // an output asks twice (forces, energies) at the same displacement
+  sums_d_ = d;
+  sums_valid_ = true;
+  return c;
 }
 
 void RigidBodies::forces(const Model& m, const InterfaceLaw& law, double t, const Vec3* uu,
@@ -109,8 +119,9 @@ void RigidBodies::forces(const Model& m, const InterfaceLaw& law, double t, cons
   fspr = {};
   for (int b = 0; b < 2; ++b) {
     Vec3 f = b == sl_ ? fint : scale(fint, -1.0);
-    if (n_spring[b] > 0 && m.K_pt > 0) {
+    if (n_spring[b] > 0 && m.pt_springs()) {
       Vec3 s = scale(uu[b], -m.K_pt * n_spring[b]);
+      s.z = -m.K_normal() * n_spring[b] * uu[b].z;
       (m.axis == 0 ? s.x : s.y) += m.K_pt * n_spring[b] * X;
       f = add(f, s);
       if (b == sl_) fspr = s;
@@ -196,7 +207,7 @@ StableStep RigidBodies::stable_step(const Model& m, double kint) const {
     if (!held[b] && mass[b] > 0) inv_mu += 1.0 / mass[b];
   double w2 = kc * inv_mu;
   for (int b = 0; b < 2; ++b)
-    if (!held[b] && mass[b] > 0) w2 = std::max(w2, (m.K_pt * n_spring[b] + kc) / mass[b]);
+    if (!held[b] && mass[b] > 0) w2 = std::max(w2, (std::max(m.K_pt, m.K_normal()) * n_spring[b] + kc) / mass[b]);
   st.omega_max = std::sqrt(w2);
   st.spring = st.omega_max > 0 ? m.spring_safety * 2.0 / st.omega_max : inf;
   st.damping = m.gamma_dis > 0 ? m.damping_safety * 2.0 / m.gamma_dis : inf;
@@ -222,9 +233,20 @@ namespace oxfric::sph {
 
 void Solver::sync_rigid() {
   rigid_->materialise(sys_, sys_.p.cur);
-  lists_.contact = rigid_->contact();
+  if (synced_rebuilds_ != rigid_->rebuilds()) {
+    lists_.contact = rigid_->contact();
+    synced_rebuilds_ = rigid_->rebuilds();
+  }
   counters_.clamps = rigid_->clamps();
   counters_.contact_rebuilds = rigid_->rebuilds();
+  particles_stale_ = false;
+}
+
+void Solver::ensure_particles() const {
+  if (!rigid_ || !particles_stale_) return;
+  // The particles are a cache of the rigid state (two translations), not state of their own:
+  // writing them from a const accessor changes nothing a caller could observe otherwise.
+  const_cast<Solver*>(this)->sync_rigid();
 }
 
 Vec3 Solver::rigid_position_interface_force() const {

@@ -111,6 +111,9 @@ void validate_scene(const Scene& s, const std::string& file) {
   if (s.body_model != "elastic" && s.body_model != "rigid")
     bad("body_model", "must be elastic or rigid");
   nonneg("pt_spring_constant", s.pt_spring_constant);
+  if (!(s.pt_spring_constant_normal == -1.0 || s.pt_spring_constant_normal >= 0))
+    bad("pt_spring_constant_normal",
+        "must be lateral, params or a number >= 0 N/m (got " + format_number(s.pt_spring_constant_normal) + ")");
   nonneg("checkpoint_interval", s.checkpoint_interval);
   if (s.checkpoint_outputs < 0) bad("checkpoint_outputs", "must be >= 0");
   if (s.snapshot_interval < 0) bad("snapshot_interval", "must be >= 0");
@@ -174,6 +177,13 @@ Scene read_scene(const std::string& path, const std::vector<std::string>& overri
     const YAML::Node n = r.node()["pt_spring_constant"];
     if (n.IsScalar() && n.as<std::string>() == "params") s.pt_spring_constant = 0;
     else s.pt_spring_constant = r.non_negative("pt_spring_constant");
+  }
+  if (r.has("pt_spring_constant_normal")) {
+    const YAML::Node n = r.node()["pt_spring_constant_normal"];
+    const std::string v = n.IsScalar() ? n.as<std::string>() : std::string();
+    if (v == "lateral") s.pt_spring_constant_normal = -1;
+    else if (v == "params") s.pt_spring_constant_normal = 0;
+    else s.pt_spring_constant_normal = r.non_negative("pt_spring_constant_normal");
   }
   s.max_outputs = r.number_or("max_outputs", s.max_outputs);
   s.max_steps = r.number_or("max_steps", s.max_steps);
@@ -251,6 +261,7 @@ void emit_scene(YAML::Emitter& o, const Scene& s) {
   kv("neighbour_list", s.neighbour_list);
   kv("body_model", s.body_model);
   kv("pt_spring_constant", s.pt_spring_constant);
+  kv("pt_spring_constant_normal", s.pt_spring_constant_normal);
   kv("max_outputs", s.max_outputs);
   kv("max_steps", s.max_steps);
   kv("max_particles", s.max_particles);

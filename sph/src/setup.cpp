@@ -73,6 +73,9 @@ RunSetup make_setup(const coarsegrain::Params& P, const Scene& sc, const std::st
   m.energy_equation = sc.energy_equation == "on";  // neither EOS uses u: 'auto' means off
   m.gamma_dis = sc.gamma_dis;
   m.K_pt = sc.pt_spring_constant > 0 ? sc.pt_spring_constant : P.K.value;
+  // normal part: -1 = the same as K_pt (Model's default), 0 = params.yaml K, else the value
+  m.K_pt_normal = sc.pt_spring_constant_normal < 0 ? -1.0
+                  : sc.pt_spring_constant_normal > 0 ? sc.pt_spring_constant_normal : P.K.value;
   m.rigid = sc.body_model == "rigid";
   m.axis = sc.sliding_direction == "y" ? 1 : 0;
   m.V = sc.velocity;

@@ -14,6 +14,9 @@ namespace oxfric::sph {
 
 Solver::Solver(System sys, Model model) : sys_(std::move(sys)), model_(model) {
   const std::size_t n = sys_.p.size();
+  // half and rates are made afresh below: emptied first, the sort does not permute them
+  sys_.p.half = State{};
+  sys_.p.rates = Rates{};
   sort_into_cell_order(sys_, model_.kernel.radius() * (1 + model_.skin));
   sys_.p.half = sys_.p.cur;
   sys_.p.rates.resize(n);
@@ -121,6 +124,7 @@ void Solver::step(double dt) {
     if (!rigid_->finite()) fail("rigid body position or velocity is not finite", sys_.bodies[0].begin);
     t_ += dt;
     ++counters_.steps;
+    particles_stale_ = true;
     return;
   }
   Particles& p = sys_.p;
@@ -153,8 +157,9 @@ void Solver::step(double dt) {
 }
 
 void Solver::remember_good_state() {
-  if (rigid_) {  // rigid: the particles from the two translations; the good state is those
-    sync_rigid();
+  if (rigid_) {  // rigid: the good state is the two translations (particles on demand)
+    counters_.clamps = rigid_->clamps();
+    counters_.contact_rebuilds = rigid_->rebuilds();
     rigid_->remember_good();
     if (good_.size() != sys_.p.cur.size()) good_ = sys_.p.cur;
     good_t_ = t_;

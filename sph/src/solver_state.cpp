@@ -24,6 +24,7 @@ void correction_fields(const Correction& L, std::vector<std::pair<const char*, c
 }  // namespace
 
 void Solver::save_state(H5File& f, const std::string& g) const {
+  ensure_particles();  // rigid bodies: the particles from the two translations
   const Particles& p = sys_.p;
   f.put(g + "/n", std::vector<std::int64_t>{static_cast<std::int64_t>(p.size())});
   // identity of the particle order (the constructor sorts into cell order)
@@ -163,6 +164,7 @@ void Solver::restore_state(const H5File& f, const std::string& g) {
 
 void Solver::interface_forces(std::vector<double>& fx, std::vector<double>& fy,
                               std::vector<double>& fz) const {
+  ensure_particles();
   const std::size_t n = sys_.p.size();
   fx.assign(n, 0.0);
   fy.assign(n, 0.0);

@@ -21,7 +21,7 @@ StableStep compute_stable_step(const System& sys, const Model& m, const ContactL
   }
   double w2 = 0;
   for (std::size_t i = 0; i < p.n_owned; ++i) {
-    const double k = (sys.bodies[p.body[i]].pt_spring ? m.K_pt : 0.0) +
+    const double k = (sys.bodies[p.body[i]].pt_spring ? std::max(m.K_pt, m.K_normal()) : 0.0) +
                      (m.interface ? kint * npair[i] : 0.0);
     w2 = std::max(w2, k / p.m[i]);
   }

@@ -110,6 +110,7 @@ void write_summary(const std::string& path, const coarsegrain::Params& P, const 
   emit_quantity(o, "bulk_modulus", model.eos.bulk_modulus, "Pa");
   emit_quantity(o, "shear_modulus", model.shear_modulus, "Pa");
   emit_quantity(o, "K", model.K_pt, "N/m");
+  emit_quantity(o, "K_normal", model.K_normal(), "N/m");
   emit_quantity(o, "K_x", model.K_int.x, "N/m");
   emit_quantity(o, "K_y", model.K_int.y, "N/m");
   emit_quantity(o, "K_z", model.K_int.z, "N/m");

@@ -30,6 +30,10 @@ class InterfaceLaw {
   virtual Vec3 force(const Vec3& rij, bool* clamped) const = 0;
   // The law's energy at r_ij (a potential only where the law is a gradient field).
   virtual double energy(const Vec3& rij) const = 0;
+  // sum_k force(r0[k] + d), in k order, adding the clamped pairs to *clamps: rigid bodies
+  // (rigid.cpp), where every pair of the list moves by the same d. One virtual call per list;
+  // a law may override it with its force inlined (same sum, same order).
+  virtual Vec3 force_sum(const Vec3* r0, std::size_t n, const Vec3& d, long* clamps) const;
   // Largest |dF/dr| of one pair over its range, N/m (stable step: omega^2 = sum k / m).
   virtual double stiffness() const = 0;
   virtual const char* name() const = 0;

@@ -21,7 +21,12 @@ struct Model {
   bool momentum_correction = false;  // also on the momentum equation (Bonet-Lok form, lagged L)
   bool energy_equation = false;
   double gamma_dis = 0;         // 1/s
-  double K_pt = 0;              // Prandtl-Tomlinson spring, N/m
+  double K_pt = 0;              // Prandtl-Tomlinson spring, N/m (eq. 5; its lateral x, y part)
+  // Its normal (z) part, N/m; < 0: the same as K_pt (eq. 5 as printed). Scene key
+  // pt_spring_constant_normal: a soft lateral support with the gap held (stick-slip scene).
+  double K_pt_normal = -1;
+  double K_normal() const { return K_pt_normal >= 0 ? K_pt_normal : K_pt; }
+  bool pt_springs() const { return K_pt > 0 || K_normal() > 0; }
   Vec3 K_int;                   // interface springs K_x, K_y, K_z, N/m
   bool interface = true;        // the contact relation exists
   std::string interface_law = "spring";  // a name in the registry (interface.hpp), chosen once

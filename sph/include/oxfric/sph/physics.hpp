@@ -138,6 +138,21 @@ inline Vec3 pt_spring_force(double K, const Vec3& r0, double X, int axis, const 
   else f.y += K * X;
   return f;
 }
+// Eq. (5) with a normal spring constant of its own (scene key pt_spring_constant_normal):
+// K on the lateral components x, y, K_n on z. K_n = K is eq. (5) exactly.
+inline Vec3 pt_spring_force(double K, double K_n, const Vec3& r0, double X, int axis,
+                            const Vec3& r) {
+  Vec3 f = pt_spring_force(K, r0, X, axis, r);
+  f.z = K_n * (r0.z - r.z);
+  return f;
+}
+// Its energy 1/2 [K (dx^2 + dy^2) + K_n dz^2], d = r0 + X e_s - r.
+inline double pt_spring_energy(double K, double K_n, const Vec3& r0, double X, int axis,
+                               const Vec3& r) {
+  const Vec3 d = pt_spring_force(1.0, r0, X, axis, r);
+  if (K_n == K) return 0.5 * K * dot(d, d);
+  return 0.5 * (K * (d.x * d.x + d.y * d.y) + K_n * d.z * d.z);
+}
 
 // Eq. (6): force on the slider particle i from substrate particle j,
 //   F_ij = -K_a (r - h) r_ij^a / r  for r < h  (component-wise spring constants K_a),

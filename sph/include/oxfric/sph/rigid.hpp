@@ -45,6 +45,18 @@ class RigidBodies {
   long clamps() const { return clamps_; }
   // Total interface force on the slider at relative displacement d (slider minus substrate).
   Vec3 interface_force(const InterfaceLaw& law, const Vec3& d, long* clamps = nullptr) const;
+  // The interface at the current displacements in one pass over the list: the total force on
+  // the slider, the law's energy and the pairs with r < h (the outputs' closed forms: every
+  // particle of a body has the same displacement, so no particle is visited).
+  struct ContactSums {
+    Vec3 force;
+    double energy = 0;
+    std::size_t active = 0;
+  };
+  ContactSums contact_sums(const InterfaceLaw& law) const;
+  int slider() const { return sl_; }
+  int substrate() const { return sub_; }
+  bool driven(int b) const { return driven_[b]; }
 
   Vec3 u[2], w[2], a[2];
   bool held[2] = {false, false};
@@ -64,6 +76,9 @@ class RigidBodies {
   double radius_ = 0, skin_ = 0;
   long rebuilds_ = 0, clamps_ = 0;
   Vec3 good_u_[2], good_w_[2];
+  mutable ContactSums sums_;  // contact_sums() of the last displacement asked for
+  mutable Vec3 sums_d_;
+  mutable bool sums_valid_ = false;
 };
 
 }  // namespace oxfric::sph

@@ -57,6 +57,9 @@ struct Scene {
   // bodies (issue 8)
   std::string body_model = "elastic";   // elastic (SPH, the paper's) | rigid (rigid.hpp)
   double pt_spring_constant = 0.0;      // N/m per slider particle; 0 = params.yaml K (the paper's)
+  // its normal (z) part, N/m per slider particle: -1 = lateral (the same as pt_spring_constant,
+  // eq. 5 as printed), 0 = params.yaml K, > 0 the value (docs/sph.md, stick-slip scene)
+  double pt_spring_constant_normal = -1.0;
   // plan limits: checked before any work (sph/src/plan.cpp); a plan past one is refused
   double max_outputs = 1.0e6;           // output intervals (series.csv rows, ~200 B each)
   double max_steps = 1.0e8;             // integration steps (estimated from the stable step)

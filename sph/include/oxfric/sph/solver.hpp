@@ -80,12 +80,26 @@ class Solver {
   // ---
   Vec3 momentum() const;
   double time() const { return t_; }
-  const System& system() const { return sys_; }
-  System& system() { return sys_; }
+  // body_model: rigid keeps the particles as two translations and writes them out only when
+  // asked (ensure_particles): these accessors, last_good(), checkpoints and snapshots.
+  // ensure_particles: writes every particle's position and velocity (and the contact list)
+  // from the two translations if they are behind; a no-op otherwise (and for elastic bodies).
+  void ensure_particles() const;
+  const System& system() const {
+    ensure_particles();
+    return sys_;
+  }
+  System& system() {
+    ensure_particles();
+    return sys_;
+  }
   const Model& model() const { return model_; }
   const Counters& counters() const { return counters_; }
   const NeighbourList& inner_list() const { return lists_.inner; }
-  const ContactList& contact_list() const { return lists_.contact; }
+  const ContactList& contact_list() const {
+    ensure_particles();
+    return lists_.contact;
+  }
   const InterfaceLaw& interface_law() const { return *law_; }
   PhaseTimers& phases() { return phases_; }
   const PhaseTimers& phases() const { return phases_; }
@@ -132,6 +146,8 @@ class Solver {
   EnergyLedger ledger_;                  // issue 8: the energy balance
   StoredEnergy stored0_;
   std::unique_ptr<RigidBodies> rigid_;   // body_model: rigid
+  mutable bool particles_stale_ = false; // rigid: sys_.p.cur behind the two translations
+  long synced_rebuilds_ = -1;            // rigid: the contact list copied at this rebuild count
   void sync_rigid();                     // rigid state -> particles, contact list, counters
 };
 

@@ -1,7 +1,7 @@
 #pragma once
 // The stable explicit step (stable_step.cpp):
 //   dt = min(cfl h / (c_s + v_rel,max), spring_safety 2 / omega_max, damping_safety 2 / gamma),
-//   omega_max^2 = max_i (K_pt + n_i k_int) / m_i, n_i the interface pairs of particle i and
+//   omega_max^2 = max_i (max(K_pt, K_pt_normal) + n_i k_int) / m_i, n_i the interface pairs of particle i and
 //   k_int the interface law's largest stiffness.
 #include <string>
 
