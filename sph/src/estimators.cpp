@@ -133,6 +133,11 @@ FrictionEstimates EstimatorAccumulator::result(const SeriesStats& eq7, const Ser
   return e;
 }
 
+double elastic_nonconservation_share(const FrictionEstimates& e) {
+  const double dw = e.window.work.drive_work();
+  return dw != 0 ? e.window.elastic_nonconservation() / std::abs(dw) : 0.0;
+}
+
 std::string regime_statement(const FrictionEstimates& e, const SeriesStats& eq7,
                              const SeriesStats& normal, const SeriesStats& cof) {
   (void)eq7;
@@ -157,8 +162,13 @@ std::string regime_statement(const FrictionEstimates& e, const SeriesStats& eq7,
   if (std::isfinite(e.elastic_share)) s += strprintf("; elastic share %.2g", e.elastic_share);
   const double rr = e.window.relative_residual_stress_work();
   if (std::isfinite(rr)) s += strprintf("; energy residual %.2g of drive work", rr);
-  const double nc = e.window.elastic_nonconservation(), dw = e.window.work.drive_work();
-  if (nc != 0 && dw != 0) s += strprintf(" (SPH stress non-conservation %.2g)", nc / std::abs(dw));
+  const double nc = elastic_nonconservation_share(e);
+  if (std::abs(nc) > kNonconservationNote)  // not hidden in the parenthesis: a sentence of its own
+    s += strprintf("; WARNING: the SPH stress forces %s %.2g of the drive work (elastic_nonconservation; "
+                   "the balance with the state's elastic energy leaves %.2g)",
+                   nc > 0 ? "destroyed" : "created", std::abs(nc), e.window.relative_residual());
+  else if (nc != 0)
+    s += strprintf(" (SPH stress non-conservation %.2g)", nc);
   return s;
 }
 

@@ -391,6 +391,10 @@ RunResult run_friction(const coarsegrain::Params& P, const Scene& sc, const std:
                      res.normal.mean, res.normal.error, res.cof.mean, res.cof.error,
                      res.cof_ratio_of_means, res.cof_ratio_of_means_error));
   log_info("  regime: " + res.estimates.regime);
+  if (std::abs(elastic_nonconservation_share(res.estimates)) > kNonconservationNote)
+    log_warn(strprintf("the SPH stress forces do not conserve the elastic energy: %.2g of the drive "
+                       "work in the window (summary.yaml energy: elastic_nonconservation; docs/sph.md)",
+                       elastic_nonconservation_share(res.estimates)));
   return res;
 }
 

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "oxfric/common/errors.hpp"
+#include "oxfric/sph/estimators.hpp"
 #include "oxfric/sph/observables.hpp"
 #include "sph_test_util.hpp"
 
@@ -201,4 +202,22 @@ TEST(SphScene, PtSpringConstantNormalKey) {
   EXPECT_DOUBLE_EQ(a.model.K_normal(), reference_params_small("A3000", 5, 9, 4).K.value);
   sc.pt_spring_constant_normal = -1;
   EXPECT_DOUBLE_EQ(sphtest::small_setup(sc).model.K_normal(), 2e-5);
+}
+
+// The headline residual uses the stress work; what the SPH stress forces do not conserve is not
+// hidden: above 1 % of the drive work the regime line states it as a warning of its own.
+TEST(SphEstimators, RegimeLineWarnsOfElasticNonconservation) {
+  FrictionEstimates e;
+  e.window.work.anchor_work = 1.0;
+  e.window.work.dis_slider = 0.9;
+  e.window.work.sph_work = -0.1;                     // stress work 0.1 J
+  e.window.end.elastic = e.window.start.elastic + 0.05;  // the state stores only 0.05 J
+  const SeriesStats none;
+  EXPECT_NEAR(elastic_nonconservation_share(e), 0.05, 1e-15);
+  std::string s = regime_statement(e, none, none, none);
+  EXPECT_NE(s.find("WARNING: the SPH stress forces destroyed 0.05 of the drive work"), std::string::npos) << s;
+  e.window.end.elastic = e.window.start.elastic + 0.0995;  // 0.05 % : only the parenthesis
+  s = regime_statement(e, none, none, none);
+  EXPECT_EQ(s.find("WARNING"), std::string::npos) << s;
+  EXPECT_NE(s.find("SPH stress non-conservation 0.0005"), std::string::npos) << s;
 }

@@ -80,6 +80,12 @@ class EstimatorAccumulator {
   bool started_ = false, in_window_ = false;
 };
 
+// The window's elastic_nonconservation (stress work minus the state's elastic energy change:
+// energy the gradient-corrected SPH stress forces destroy, > 0, or create) over |drive work|.
+double elastic_nonconservation_share(const FrictionEstimates& e);
+// Above this share the regime line states it as a warning of its own (and the run logs it):
+// the headline residual uses the stress work, which hides what the scheme does not conserve.
+inline constexpr double kNonconservationNote = 0.01;
 // The one-line regime statement derived from the numbers.
 std::string regime_statement(const FrictionEstimates& e, const SeriesStats& eq7,
                              const SeriesStats& normal, const SeriesStats& cof);
