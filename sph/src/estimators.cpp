@@ -144,8 +144,15 @@ std::string regime_statement(const FrictionEstimates& e, const SeriesStats& eq7,
   const Estimate& ki = e.kinetic_interface;
   const Estimate& kd = e.kinetic_dissipation;
   const bool resolved = std::isfinite(ki.error) && std::abs(ki.value) > 3.0 * ki.error;
+  // in a steady state both kinetic estimators measure the same force (docs/sph.md)
+  const double both = std::hypot(ki.error, kd.error);
+  const bool agree = std::isfinite(both) && std::abs(ki.value - kd.value) <= 3.0 * both;
   std::string s;
-  if (resolved)
+  if (resolved && !agree)
+    s = strprintf("not a steady sliding state: F_k = -<F_int> = %.3g +- %.2g N and P_dis/V = %.3g +- %.2g N "
+                  "differ by %.3g errors (a slider that sticks throughout, or drifts)",
+                  ki.value, ki.error, kd.value, kd.error, std::abs(ki.value - kd.value) / both);
+  else if (resolved)
     s = strprintf("kinetic friction resolved: F_k = -<F_int> = %.3g +- %.2g N, P_dis/V = %.3g +- %.2g N, "
                   "COF_k = %.3g +- %.2g (P_dis/V: %.3g +- %.2g)",
                   ki.value, ki.error, kd.value, kd.error, e.cof_interface.value,

@@ -183,7 +183,8 @@ TEST(SphEstimators, AmplitudeAndKineticFrictionOfASyntheticSeries) {
   EXPECT_NEAR(e.kinetic_dissipation.value, Pd, 1e-9 * Pd);
   EXPECT_NEAR(e.cof_dissipation.value, Pd / N, 1e-9);
   EXPECT_NEAR(e.amplitude_over_normal.value, A / std::sqrt(2.0) / N, 1e-3 * A / N);
-  EXPECT_NE(e.regime.find("kinetic friction resolved"), std::string::npos) << e.regime;
+  // -<F_int> = 3e-8 N and P_dis/V = 5e-8 N cannot both hold in a steady state: called so
+  EXPECT_EQ(e.regime.rfind("not a steady sliding state", 0), 0u) << e.regime;
 }
 
 // The energy balance's viscous term is summed inside the pair loop (one accumulator per

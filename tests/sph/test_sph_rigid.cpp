@@ -221,3 +221,14 @@ TEST(SphEstimators, RegimeLineWarnsOfElasticNonconservation) {
   EXPECT_EQ(s.find("WARNING"), std::string::npos) << s;
   EXPECT_NE(s.find("SPH stress non-conservation 0.0005"), std::string::npos) << s;
 }
+
+// A resolved -<F_int> that P_dis/V does not confirm is called what it is, not kinetic friction.
+TEST(SphEstimators, RegimeLineCallsDisagreeingEstimatorsNotSteady) {
+  FrictionEstimates e;
+  const SeriesStats none;
+  e.kinetic_interface = {2.0e-6, 1.0e-7, 8};
+  e.kinetic_dissipation = {2.0e-9, 1.0e-20, 8};
+  EXPECT_EQ(regime_statement(e, none, none, none).rfind("not a steady sliding state", 0), 0u);
+  e.kinetic_dissipation = {2.1e-6, 1.0e-7, 8};
+  EXPECT_EQ(regime_statement(e, none, none, none).rfind("kinetic friction resolved", 0), 0u);
+}
