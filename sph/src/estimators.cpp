@@ -133,14 +133,26 @@ FrictionEstimates EstimatorAccumulator::result(const SeriesStats& eq7, const Ser
   return e;
 }
 
+double elastic_nonconservation_share(const FrictionEstimates& e) {
+  const double dw = e.window.work.drive_work();
+  return dw != 0 ? e.window.elastic_nonconservation() / std::abs(dw) : 0.0;
+}
+
 std::string regime_statement(const FrictionEstimates& e, const SeriesStats& eq7,
                              const SeriesStats& normal, const SeriesStats& cof) {
   (void)eq7;
   const Estimate& ki = e.kinetic_interface;
   const Estimate& kd = e.kinetic_dissipation;
   const bool resolved = std::isfinite(ki.error) && std::abs(ki.value) > 3.0 * ki.error;
+  // in a steady state both kinetic estimators measure the same force (docs/sph.md)
+  const double both = std::hypot(ki.error, kd.error);
+  const bool agree = std::isfinite(both) && std::abs(ki.value - kd.value) <= 3.0 * both;
   std::string s;
-  if (resolved)
+  if (resolved && !agree)
+    s = strprintf("not a steady sliding state: F_k = -<F_int> = %.3g +- %.2g N and P_dis/V = %.3g +- %.2g N "
+                  "differ by %.3g errors (a slider that sticks throughout, or drifts)",
+                  ki.value, ki.error, kd.value, kd.error, std::abs(ki.value - kd.value) / both);
+  else if (resolved)
     s = strprintf("kinetic friction resolved: F_k = -<F_int> = %.3g +- %.2g N, P_dis/V = %.3g +- %.2g N, "
                   "COF_k = %.3g +- %.2g (P_dis/V: %.3g +- %.2g)",
                   ki.value, ki.error, kd.value, kd.error, e.cof_interface.value,
@@ -157,8 +169,13 @@ std::string regime_statement(const FrictionEstimates& e, const SeriesStats& eq7,
   if (std::isfinite(e.elastic_share)) s += strprintf("; elastic share %.2g", e.elastic_share);
   const double rr = e.window.relative_residual_stress_work();
   if (std::isfinite(rr)) s += strprintf("; energy residual %.2g of drive work", rr);
-  const double nc = e.window.elastic_nonconservation(), dw = e.window.work.drive_work();
-  if (nc != 0 && dw != 0) s += strprintf(" (SPH stress non-conservation %.2g)", nc / std::abs(dw));
+  const double nc = elastic_nonconservation_share(e);
+  if (std::abs(nc) > kNonconservationNote)  // not hidden in the parenthesis: a sentence of its own
+    s += strprintf("; WARNING: the SPH stress forces %s %.2g of the drive work (elastic_nonconservation; "
+                   "the balance with the state's elastic energy leaves %.2g)",
+                   nc > 0 ? "destroyed" : "created", std::abs(nc), e.window.relative_residual());
+  else if (nc != 0)
+    s += strprintf(" (SPH stress non-conservation %.2g)", nc);
   return s;
 }
 
