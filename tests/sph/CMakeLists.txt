@@ -11,6 +11,7 @@ oxfric_add_gtest(test_sph_reference SOURCES test_sph_reference.cpp LIBS oxfric_s
 oxfric_add_gtest(test_sph_pair_loop SOURCES test_sph_pair_loop.cpp LIBS oxfric_sph hwy::hwy LABEL fast)
 oxfric_add_gtest(test_sph_energy SOURCES test_sph_energy.cpp LIBS oxfric_sph LABEL fast)
 oxfric_add_gtest(test_sph_observables SOURCES test_sph_observables.cpp LIBS oxfric_sph LABEL fast)
+oxfric_add_gtest(test_sph_derived SOURCES test_sph_derived.cpp LIBS oxfric_sph LABEL fast)
 
 # State on disk (docs/sph.md): through the oxfric binary on a tiny system, a few seconds each.
 find_package(Python3 COMPONENTS Interpreter)
