@@ -12,6 +12,7 @@ import datetime
 import hashlib
 import json
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -252,15 +253,16 @@ def main():
         sys.exit(f"the unmutated tree does not build (see {log})")
     print(f"  unmutated build: {time.time() - t0:.0f} s", flush=True)
 
-    plan = {}
+    plan, selected = {}, set()
     for r in rows:
         targets, names = ctest_targets(build, None if (a.full or a.fast) else r["tests"])
         if not names:
             sys.exit(f"{r['name']}: the regex {r['tests']!r} selects no test")
         plan[r["name"]] = targets
+        selected.update(names)
     if not a.no_baseline:
-        regexes = sorted({r["tests"] for r in rows})
-        union = "|".join(f"({x})" for x in regexes)  # CMake regex: no (?:...)
+        # the tests of every row by name (CMake's regex allows few groups: no union of regexes)
+        union = "^(" + "|".join(re.sub(r"([][.*+?^$()|\\])", r"\\\1", n) for n in sorted(selected)) + ")$"
         junit = os.path.join(mdir, "baseline.xml")
         t0 = time.time()
         run(ctest_cmd(union, junit), log)
