@@ -162,6 +162,13 @@ std::string regime_statement(const FrictionEstimates& e, const SeriesStats& eq7,
                   "dissipation P_dis/V = %.3g +- %.2g N (COF %.3g +- %.2g)",
                   cof.mean, cof.error, ki.value, ki.error, kd.value, kd.error,
                   e.cof_dissipation.value, e.cof_dissipation.error);
+  // Dissipation without a matching mean interface force is not sliding friction: in these
+  // scenes it is the damping of the initial state's relaxation (docs/study.md, error-vs-time:
+  // P_dis/V falls with run length), so say so rather than leave a COF that reads as friction.
+  if (!resolved && !agree && std::abs(kd.value) > 3.0 * kd.error)
+    s += strprintf(" - not friction: it differs from -<F_int> by %.2g errors (the window is not a steady "
+                   "sliding state; the bodies still relax)",
+                   std::abs(ki.value - kd.value) / both);
   s += strprintf("; lateral force amplitude %.3g N rms, peak %.3g N; amplitude/normal %.3g +- %.2g "
                  "(F_nor %.4g N)",
                  e.amplitude_rms.value, e.amplitude_peak, e.amplitude_over_normal.value,

@@ -231,4 +231,14 @@ TEST(SphEstimators, RegimeLineCallsDisagreeingEstimatorsNotSteady) {
   EXPECT_EQ(regime_statement(e, none, none, none).rfind("not a steady sliding state", 0), 0u);
   e.kinetic_dissipation = {2.1e-6, 1.0e-7, 8};
   EXPECT_EQ(regime_statement(e, none, none, none).rfind("kinetic friction resolved", 0), 0u);
+  // F_k not resolved but a resolved dissipation far from it (the default elastic run): the
+  // dissipation is named as not friction; within the errors of F_k it is not flagged
+  e.kinetic_interface = {-1.1e-7, 6.2e-8, 8};
+  e.kinetic_dissipation = {3.54e-7, 6.3e-8, 8};
+  std::string r = regime_statement(e, none, none, none);
+  EXPECT_EQ(r.rfind("no kinetic friction resolved", 0), 0u) << r;
+  EXPECT_NE(r.find("not friction"), std::string::npos) << r;
+  e.kinetic_dissipation = {1.0e-8, 6.3e-8, 8};
+  r = regime_statement(e, none, none, none);
+  EXPECT_EQ(r.find("not friction"), std::string::npos) << r;
 }
