@@ -1,4 +1,4 @@
-# The paper's Tables 1-3 as printed (Sang et al.; /work/shared/paper/methods.md). These are
+# The paper's Tables 1-3 as printed (Sang et al., the method section). These are
 # the paper's published inputs, the reference the coarsegrain tests compare with; they are
 # not results of this project and nothing in the code reads them.
 # Units as printed: M_CG in 1e-6 ug (= 1e-15 kg), K, K_x, K_y in 1e-3 N/m, L in um.
