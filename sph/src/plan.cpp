@@ -49,6 +49,20 @@ double estimated_bytes_per_particle(double neighbours, int threads, bool full_li
   return doubles * 8 + 16 + per_thread + stored_pairs * 4;
 }
 
+void require_positive_sph_params(const coarsegrain::Params& P, const std::string& params_file) {
+  auto need = [&](double v, const char* key) {
+    if (!(v > 0) || !std::isfinite(v))
+      throw InputError(params_file, key, "must be a positive number for the SPH run (got " +
+                                             format_number(v) + ")");
+  };
+  need(P.density.value, "material.density");
+  need(P.shear_modulus.value, "material.shear_modulus");
+  need(P.M_CG.value, "M_CG");
+  need(P.K_x.value, "K_x");
+  need(P.K_y.value, "K_y");
+  need(P.initial_gap, "initial_gap");
+}
+
 WorkPlan plan_run(const coarsegrain::Params& P, const Scene& sc, const std::string& params_file) {
   validate_scene(sc, sc.file);
   const std::string& pf = params_file;
@@ -65,13 +79,8 @@ WorkPlan plan_run(const coarsegrain::Params& P, const Scene& sc, const std::stri
     if (!(v > 0) || !std::isfinite(v))
       bad_params(key, "must be a positive number for the SPH run (got " + format_number(v) + ")");
   };
-  need(P.density.value, "material.density");
-  need(P.shear_modulus.value, "material.shear_modulus");
-  need(P.M_CG.value, "M_CG");
-  need(P.K_x.value, "K_x");
-  need(P.K_y.value, "K_y");
-  need(P.K.value, "K");
-  need(P.initial_gap, "initial_gap");
+  require_positive_sph_params(P, pf);
+  need(P.K.value, "K");  // and the PT spring constant, which the plan also reads
   auto solid = [&](double v, const char* key, double lo, double hi, const char* unit,
                    const char* what) {
     if (v < lo || v > hi)

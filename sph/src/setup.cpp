@@ -7,6 +7,7 @@
 #include "oxfric/common/errors.hpp"
 #include "oxfric/common/format.hpp"
 #include "oxfric/sph/interface.hpp"
+#include "oxfric/sph/plan.hpp"
 
 namespace oxfric::sph {
 
@@ -22,17 +23,7 @@ double norm3(const std::array<double, 3>& v) {
 RunSetup make_setup(const coarsegrain::Params& P, const Scene& sc, const std::string& params_file) {
   validate_scene(sc, sc.file);
   RunSetup st;
-  auto need = [&](double v, const char* key) {
-    if (!(v > 0) || !std::isfinite(v))
-      throw InputError(params_file, key, "must be a positive number for the SPH run (got " +
-                                             format_number(v) + ")");
-  };
-  need(P.density.value, "material.density");
-  need(P.shear_modulus.value, "material.shear_modulus");
-  need(P.M_CG.value, "M_CG");
-  need(P.K_x.value, "K_x");
-  need(P.K_y.value, "K_y");
-  need(P.initial_gap, "initial_gap");
+  require_positive_sph_params(P, params_file);
   const double K_bulk = sc.bulk_modulus > 0 ? sc.bulk_modulus : P.bulk_modulus.value;
   if (!(K_bulk > 0))
     throw InputError(params_file, "material.bulk_modulus",

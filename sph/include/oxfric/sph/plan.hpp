@@ -39,6 +39,11 @@ struct WorkPlan {
   std::string describe() const;
 };
 
+// The params.yaml values every SPH run divides by or takes roots of (density, shear modulus,
+// M_CG, K_x, K_y, initial gap): each must be positive and finite, else an InputError naming
+// params_file and the key. One check for the plan (plan_run) and make_setup, which read them.
+void require_positive_sph_params(const coarsegrain::Params& params, const std::string& params_file);
+
 // Computes and checks the plan. params_file and scene.file name the files in errors.
 WorkPlan plan_run(const coarsegrain::Params& params, const Scene& scene,
                  const std::string& params_file);
